@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.22)
+project(kecra VERSION 0.1.0 DESCRIPTION "KECRA benchmark harness: dual-UR5e MuJoCo scene, perception, LLM agent" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(KECRA_WERROR "Treat compiler warnings as errors" OFF)
+option(KECRA_BUILD_TESTS "Build the test suite" ON)
+option(KECRA_BUILD_BENCH "Build the benchmarks under bench/" ON)
+set(KECRA_GL_BACKEND "osmesa" CACHE STRING "Off-screen OpenGL backend: osmesa (CPU, default) or egl (GPU or surfaceless Mesa)")
+set_property(CACHE KECRA_GL_BACKEND PROPERTY STRINGS osmesa egl)
+if(NOT KECRA_GL_BACKEND MATCHES "^(osmesa|egl)$")
+  message(FATAL_ERROR "KECRA_GL_BACKEND must be osmesa or egl, not '${KECRA_GL_BACKEND}'")
+endif()
+
+include(cmake/Dependencies.cmake)
+
+# Flags every kecra target compiles with.
+add_library(kecra_options INTERFACE)
+target_compile_options(kecra_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(KECRA_WERROR)
+  target_compile_options(kecra_options INTERFACE -Werror)
+endif()
+target_include_directories(kecra_options INTERFACE
+  ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include)
+
+# Where the executables find assets/ and scenarios/ when KECRA_DATA_DIR is not set.
+set(KECRA_SOURCE_DATA_DIR "${PROJECT_SOURCE_DIR}")
+execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" rev-parse --short HEAD
+  OUTPUT_VARIABLE KECRA_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT KECRA_GIT_REVISION)
+  set(KECRA_GIT_REVISION "unknown")
+endif()
+configure_file(include/kecra/core/build_info.hpp.in include/kecra/core/build_info.hpp @ONLY)
+
+add_subdirectory(src)
+
+if(KECRA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(KECRA_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,16 @@
+# One static library per component; dependencies point one way:
+# core <- sim <- render <- perception <- llm/memory <- agent <- bench <- report <- cli.
+foreach(component core sim render perception llm memory agent runner report cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
+    add_subdirectory(${component})
+  endif()
+endforeach()
+
+# The umbrella library the command line and the tests link against.
+add_library(kecra INTERFACE)
+add_library(kecra::kecra ALIAS kecra)
+target_link_libraries(kecra INTERFACE kecra_cli)
+
+add_executable(kecra_app apps/kecra_main.cpp)
+set_target_properties(kecra_app PROPERTIES OUTPUT_NAME kecra RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(kecra_app PRIVATE kecra::kecra kecra_options)

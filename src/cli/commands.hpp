@@ -1,0 +1,21 @@
+// The subcommands of `kecra` (private to the command line component).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <memory>
+
+namespace kecra::cli {
+
+// A subcommand: registers its options on the app, then runs once they are parsed.
+class Command {
+ public:
+  virtual ~Command() = default;
+  // Adds the subcommand and its options to `app`; returns the subcommand's CLI11 node.
+  virtual CLI::App* Register(CLI::App& app) = 0;
+  // Runs with the parsed options; returns an exit status. Throws kecra errors on failure.
+  virtual int Run() = 0;
+};
+
+std::unique_ptr<Command> MakeRenderCommand();
+
+}  // namespace kecra::cli
