@@ -1,1 +1,19 @@
+include(GoogleTest)
 
+# kecra_add_test(NAME SOURCES... [LIBS libs...] [LABELS labels...]): one gtest binary whose TESTs
+# ctest discovers one by one.
+function(kecra_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE kecra_options GTest::gtest_main GTest::gmock ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE KECRA_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}"
+                       ENVIRONMENT "KECRA_DATA_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+
+# Tests mirror the components under src/.
+foreach(component core sim render perception llm memory agent runner report cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
+    add_subdirectory(${component})
+  endif()
+endforeach()
