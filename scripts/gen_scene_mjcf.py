@@ -145,9 +145,9 @@ def main():
     a('  <actuator>')
     for name, _ in ARMS:
         for i, j in enumerate(JOINTS):
-            a(f'    <general name="{name}_{j}" joint="{name}_{j}" gainprm="{KP[i]}" biasprm="0 -{KP[i]} 0" forcerange="-{FORCE[i]} {FORCE[i]}"/>')
+            a(f'    <general name="{name}_{j}" joint="{name}_{j}" biastype="affine" gainprm="{KP[i]}" biasprm="0 -{KP[i]} 0" forcerange="-{FORCE[i]} {FORCE[i]}"/>')
         for side in ("a", "b"):
-            a(f'    <general name="{name}_finger_{side}" joint="{name}_finger_{side}" gainprm="3000" biasprm="0 -3000 0" forcerange="-40 40" ctrlrange="0 {f(FINGER_OPEN)}"/>')
+            a(f'    <general name="{name}_finger_{side}" joint="{name}_finger_{side}" biastype="affine" gainprm="3000" biasprm="0 -3000 0" forcerange="-40 40" ctrlrange="0 {f(FINGER_OPEN)}"/>')
     a('  </actuator>')
     qpos, ctrl = [], []
     for _ in ARMS:

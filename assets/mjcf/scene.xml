@@ -158,22 +158,22 @@
     <joint name="right_finger_coupling" joint1="right_finger_b" joint2="right_finger_a" polycoef="0 1 0 0 0"/>
   </equality>
   <actuator>
-    <general name="left_shoulder_pan" joint="left_shoulder_pan" gainprm="5000" biasprm="0 -5000 0" forcerange="-150 150"/>
-    <general name="left_shoulder_lift" joint="left_shoulder_lift" gainprm="5000" biasprm="0 -5000 0" forcerange="-150 150"/>
-    <general name="left_elbow" joint="left_elbow" gainprm="5000" biasprm="0 -5000 0" forcerange="-150 150"/>
-    <general name="left_wrist_1" joint="left_wrist_1" gainprm="1000" biasprm="0 -1000 0" forcerange="-28 28"/>
-    <general name="left_wrist_2" joint="left_wrist_2" gainprm="1000" biasprm="0 -1000 0" forcerange="-28 28"/>
-    <general name="left_wrist_3" joint="left_wrist_3" gainprm="1000" biasprm="0 -1000 0" forcerange="-28 28"/>
-    <general name="left_finger_a" joint="left_finger_a" gainprm="3000" biasprm="0 -3000 0" forcerange="-40 40" ctrlrange="0 0.045"/>
-    <general name="left_finger_b" joint="left_finger_b" gainprm="3000" biasprm="0 -3000 0" forcerange="-40 40" ctrlrange="0 0.045"/>
-    <general name="right_shoulder_pan" joint="right_shoulder_pan" gainprm="5000" biasprm="0 -5000 0" forcerange="-150 150"/>
-    <general name="right_shoulder_lift" joint="right_shoulder_lift" gainprm="5000" biasprm="0 -5000 0" forcerange="-150 150"/>
-    <general name="right_elbow" joint="right_elbow" gainprm="5000" biasprm="0 -5000 0" forcerange="-150 150"/>
-    <general name="right_wrist_1" joint="right_wrist_1" gainprm="1000" biasprm="0 -1000 0" forcerange="-28 28"/>
-    <general name="right_wrist_2" joint="right_wrist_2" gainprm="1000" biasprm="0 -1000 0" forcerange="-28 28"/>
-    <general name="right_wrist_3" joint="right_wrist_3" gainprm="1000" biasprm="0 -1000 0" forcerange="-28 28"/>
-    <general name="right_finger_a" joint="right_finger_a" gainprm="3000" biasprm="0 -3000 0" forcerange="-40 40" ctrlrange="0 0.045"/>
-    <general name="right_finger_b" joint="right_finger_b" gainprm="3000" biasprm="0 -3000 0" forcerange="-40 40" ctrlrange="0 0.045"/>
+    <general name="left_shoulder_pan" joint="left_shoulder_pan" biastype="affine" gainprm="5000" biasprm="0 -5000 0" forcerange="-150 150"/>
+    <general name="left_shoulder_lift" joint="left_shoulder_lift" biastype="affine" gainprm="5000" biasprm="0 -5000 0" forcerange="-150 150"/>
+    <general name="left_elbow" joint="left_elbow" biastype="affine" gainprm="5000" biasprm="0 -5000 0" forcerange="-150 150"/>
+    <general name="left_wrist_1" joint="left_wrist_1" biastype="affine" gainprm="1000" biasprm="0 -1000 0" forcerange="-28 28"/>
+    <general name="left_wrist_2" joint="left_wrist_2" biastype="affine" gainprm="1000" biasprm="0 -1000 0" forcerange="-28 28"/>
+    <general name="left_wrist_3" joint="left_wrist_3" biastype="affine" gainprm="1000" biasprm="0 -1000 0" forcerange="-28 28"/>
+    <general name="left_finger_a" joint="left_finger_a" biastype="affine" gainprm="3000" biasprm="0 -3000 0" forcerange="-40 40" ctrlrange="0 0.045"/>
+    <general name="left_finger_b" joint="left_finger_b" biastype="affine" gainprm="3000" biasprm="0 -3000 0" forcerange="-40 40" ctrlrange="0 0.045"/>
+    <general name="right_shoulder_pan" joint="right_shoulder_pan" biastype="affine" gainprm="5000" biasprm="0 -5000 0" forcerange="-150 150"/>
+    <general name="right_shoulder_lift" joint="right_shoulder_lift" biastype="affine" gainprm="5000" biasprm="0 -5000 0" forcerange="-150 150"/>
+    <general name="right_elbow" joint="right_elbow" biastype="affine" gainprm="5000" biasprm="0 -5000 0" forcerange="-150 150"/>
+    <general name="right_wrist_1" joint="right_wrist_1" biastype="affine" gainprm="1000" biasprm="0 -1000 0" forcerange="-28 28"/>
+    <general name="right_wrist_2" joint="right_wrist_2" biastype="affine" gainprm="1000" biasprm="0 -1000 0" forcerange="-28 28"/>
+    <general name="right_wrist_3" joint="right_wrist_3" biastype="affine" gainprm="1000" biasprm="0 -1000 0" forcerange="-28 28"/>
+    <general name="right_finger_a" joint="right_finger_a" biastype="affine" gainprm="3000" biasprm="0 -3000 0" forcerange="-40 40" ctrlrange="0 0.045"/>
+    <general name="right_finger_b" joint="right_finger_b" biastype="affine" gainprm="3000" biasprm="0 -3000 0" forcerange="-40 40" ctrlrange="0 0.045"/>
   </actuator>
   <keyframe>
     <key name="ready" qpos="0 -1.5707 1.5707 -1.5707 -1.5707 0 0.045 0.045 0 -1.5707 1.5707 -1.5707 -1.5707 0 0.045 0.045 0.5 -0.475 1.04 1 0 0 0 0.6 -0.4 1.04 1 0 0 0 0.7 0.5 1.04 1 0 0 0 0.5 0.4 1.04 1 0 0 0 0.4 0.2 0.115 1 0 0 0 0.4 -0.2 0.006 1 0 0 0"

@@ -27,8 +27,9 @@ Transform MakeTransform(const Vec3& position, const Eigen::Matrix3d& rotation) {
 }
 
 double RotationDistance(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
-  const double c = ((a.transpose() * b).trace() - 1.0) / 2.0;
-  return std::acos(std::clamp(c, -1.0, 1.0));
+  // From the relative quaternion: accurate for small angles, unlike acos of the trace.
+  const Quat relative(a.transpose() * b);
+  return 2.0 * std::atan2(relative.vec().norm(), std::abs(relative.w()));
 }
 
 }  // namespace kecra

@@ -1,0 +1,1 @@
+kecra_add_test(core_test SOURCES geometry_test.cpp stable_hash_test.cpp LIBS kecra_core)

@@ -1,0 +1,1 @@
+kecra_add_test(render_test SOURCES camera_test.cpp renderer_test.cpp LIBS kecra_render Threads::Threads)
