@@ -34,6 +34,18 @@ int RunApp(int argc, char** argv) {
     commands.emplace_back(std::move(command), node);
   }
 
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const auto& [command, node] : commands) {
+      known = known || node->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + node->get_name();
+    }
+    if (!known) {
+      std::cerr << "kecra: unknown command '" << argv[1] << "'; commands: " << names << " (run 'kecra --help')\n";
+      return kExitBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,85 @@
+// The command line as a user meets it: exit statuses, one-line errors, files written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "run_command.hpp"
+
+namespace kecra {
+namespace {
+
+using testing::RunKecra;
+namespace fs = std::filesystem;
+
+fs::path TempDir() {
+  const fs::path dir = fs::temp_directory_path() / ("kecra_cli_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+int CountLines(const std::string& text) {
+  int lines = 0;
+  for (char c : text) lines += c == '\n';
+  return lines;
+}
+
+TEST(CliTest, VersionNamesKecraAndMujoco) {
+  const auto result = RunKecra("--version");
+  EXPECT_EQ(result.status, 0);
+  EXPECT_NE(result.output.find("kecra 0."), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("MuJoCo 2.2"), std::string::npos) << result.output;
+}
+
+TEST(CliTest, HelpWorksForTheAppAndEverySubcommand) {
+  EXPECT_EQ(RunKecra("--help").status, 0);
+  const auto render = RunKecra("render --help");
+  EXPECT_EQ(render.status, 0);
+  EXPECT_NE(render.output.find("--segmentation"), std::string::npos);
+}
+
+TEST(CliTest, RenderWritesRgbDepthAndSegmentation) {
+  const fs::path dir = TempDir();
+  const auto result = RunKecra("render --out " + (dir / "rgb.png").string() + " --depth " +
+                               (dir / "depth.png").string() + " --segmentation " +
+                               (dir / "labels.png").string() + " --width 320 --height 180");
+  ASSERT_EQ(result.status, 0) << result.output;
+  for (const char* name : {"rgb.png", "depth.png", "labels.png"}) {
+    EXPECT_GT(fs::file_size(dir / name), 100u) << name;
+  }
+  fs::remove_all(dir);
+}
+
+struct BadInputCase {
+  const char* arguments;
+  const char* expected_text;
+};
+
+class CliBadInputTest : public ::testing::TestWithParam<BadInputCase> {};
+
+TEST_P(CliBadInputTest, FailsWithOneLineAndStatusTwo) {
+  const auto result = RunKecra(GetParam().arguments);
+  EXPECT_EQ(result.status, 2) << result.output;
+  EXPECT_EQ(CountLines(result.output), 1) << result.output;
+  EXPECT_NE(result.output.find(GetParam().expected_text), std::string::npos) << result.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CliBadInputTest,
+    ::testing::Values(BadInputCase{"render --out /tmp/kecra_x.png --width 0", "resolution 0x360"},
+                      BadInputCase{"render --out /tmp/kecra_x.png --bogus", "--bogus"},
+                      BadInputCase{"render --out /tmp/kecra_x.png --model /nonexistent.xml", "/nonexistent.xml"},
+                      BadInputCase{"render --out /nonexistent_dir/x.png", "/nonexistent_dir"},
+                      BadInputCase{"frobnicate", "frobnicate"}));
+
+TEST(CliTest, InvalidModelFileIsReportedWithMujocosMessage) {
+  const fs::path dir = TempDir();
+  const fs::path model = dir / "broken.xml";
+  { FILE* f = fopen(model.c_str(), "w"); fputs("<mujoco><worldbody><body><geom type='sphere'/></worldbody>", f); fclose(f); }
+  const auto result = RunKecra("render --out " + (dir / "x.png").string() + " --model " + model.string());
+  EXPECT_EQ(result.status, 2) << result.output;
+  EXPECT_NE(result.output.find("broken.xml"), std::string::npos) << result.output;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace kecra
