@@ -1,0 +1,67 @@
+#include "kecra/llm/chat_model.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "kecra/core/error.hpp"
+
+namespace kecra::llm {
+
+const char* RoleName(Role role) {
+  switch (role) {
+    case Role::kSystem: return "system";
+    case Role::kUser: return "user";
+    case Role::kAssistant: return "assistant";
+  }
+  return "user";
+}
+
+Role ParseRole(std::string_view name) {
+  if (name == "system") return Role::kSystem;
+  if (name == "user") return Role::kUser;
+  if (name == "assistant") return Role::kAssistant;
+  throw InputError("unknown chat role '" + std::string(name) +
+                   "' (expected system, user or assistant)");
+}
+
+ResponseFormat ResponseFormat::JsonObject() {
+  ResponseFormat format;
+  format.type = Type::kJsonObject;
+  return format;
+}
+
+ResponseFormat ResponseFormat::JsonSchema(std::string name, nlohmann::json schema, bool strict) {
+  ResponseFormat format;
+  format.type = Type::kJsonSchema;
+  format.schema_name = std::move(name);
+  format.schema = std::move(schema);
+  format.strict = strict;
+  return format;
+}
+
+void ChatRequest::Validate() const {
+  if (model.empty()) throw InputError("chat request: no model given");
+  if (messages.empty()) throw InputError("chat request for model '" + model + "': no messages");
+  if (temperature && !(std::isfinite(*temperature) && *temperature >= 0.0 && *temperature <= 2.0)) {
+    throw InputError("chat request: temperature " + std::to_string(*temperature) +
+                     " is outside [0, 2]");
+  }
+  if (top_p && !(std::isfinite(*top_p) && *top_p > 0.0 && *top_p <= 1.0)) {
+    throw InputError("chat request: top_p " + std::to_string(*top_p) + " is outside (0, 1]");
+  }
+  if (max_tokens && *max_tokens <= 0) {
+    throw InputError("chat request: max_tokens " + std::to_string(*max_tokens) +
+                     " must be positive");
+  }
+  if (response_format.type == ResponseFormat::Type::kJsonSchema) {
+    if (response_format.schema_name.empty()) {
+      throw InputError("chat request: a json_schema response format needs a schema name");
+    }
+    if (!response_format.schema.is_object()) {
+      throw InputError("chat request: the json_schema '" + response_format.schema_name +
+                       "' is not a JSON object");
+    }
+  }
+}
+
+}  // namespace kecra::llm

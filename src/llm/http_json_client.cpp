@@ -1,0 +1,293 @@
+#include "http_json_client.hpp"
+
+#include <curl/curl.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <ctime>
+#include <thread>
+
+#include "kecra/core/log.hpp"
+#include "kecra/llm/llm_error.hpp"
+
+namespace kecra::llm::detail {
+namespace {
+
+void InitCurlOnce() {
+  static std::once_flag once;
+  std::call_once(once, [] { curl_global_init(CURL_GLOBAL_DEFAULT); });
+}
+
+std::size_t AppendBody(char* data, std::size_t size, std::size_t count, void* user) {
+  static_cast<std::string*>(user)->append(data, size * count);
+  return size * count;
+}
+
+std::string Lower(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+std::string Trim(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos) return "";
+  const auto last = text.find_last_not_of(" \t\r\n");
+  return text.substr(first, last - first + 1);
+}
+
+// Reads retry-after-ms and Retry-After from the answer's headers.
+std::size_t ReadHeader(char* data, std::size_t size, std::size_t count, void* user) {
+  auto* attempt = static_cast<HttpAttempt*>(user);
+  const std::string line(data, size * count);
+  const auto colon = line.find(':');
+  if (colon == std::string::npos) {
+    if (line.rfind("HTTP/", 0) == 0) attempt->retry_after_s.reset();  // a new answer begins
+    return size * count;
+  }
+  const std::string name = Lower(Trim(line.substr(0, colon)));
+  const std::string value = Trim(line.substr(colon + 1));
+  if (name == "retry-after-ms") {
+    char* end = nullptr;
+    const double ms = std::strtod(value.c_str(), &end);
+    if (end != value.c_str() && std::isfinite(ms) && ms >= 0) attempt->retry_after_s = ms / 1000.0;
+  } else if (name == "retry-after" && !attempt->retry_after_s) {
+    attempt->retry_after_s = ParseRetryAfter(value);
+  }
+  return size * count;
+}
+
+bool IsRetryableStatus(long status) {
+  return status == 408 || status == 409 || status == 429 || (status >= 500 && status <= 599);
+}
+
+bool IsTransportRetryable(int code) {
+  switch (static_cast<CURLcode>(code)) {
+    case CURLE_COULDNT_CONNECT:
+    case CURLE_COULDNT_RESOLVE_HOST:
+    case CURLE_OPERATION_TIMEDOUT:
+    case CURLE_GOT_NOTHING:
+    case CURLE_SEND_ERROR:
+    case CURLE_RECV_ERROR:
+    case CURLE_PARTIAL_FILE:
+      return true;
+    default:
+      return false;
+  }
+}
+
+std::string AttemptsText(int attempts) {
+  return attempts == 1 ? "1 attempt" : std::to_string(attempts) + " attempts";
+}
+
+}  // namespace
+
+std::string ServerErrorMessage(const std::string& body) {
+  const nlohmann::json json = nlohmann::json::parse(body, nullptr, /*allow_exceptions=*/false);
+  if (json.is_object()) {
+    if (json.contains("error")) {
+      const nlohmann::json& error = json["error"];
+      if (error.is_object() && error.contains("message") && error["message"].is_string()) {
+        return error["message"].get<std::string>();
+      }
+      if (error.is_string()) return error.get<std::string>();
+    }
+    if (json.contains("message") && json["message"].is_string()) {
+      return json["message"].get<std::string>();
+    }
+    if (json.contains("detail")) {
+      return json["detail"].is_string() ? json["detail"].get<std::string>() : json["detail"].dump();
+    }
+  }
+  std::string prefix = Trim(body.substr(0, 200));
+  if (prefix.empty()) return "(empty body)";
+  return body.size() > 200 ? prefix + "..." : prefix;
+}
+
+std::optional<double> ParseRetryAfter(const std::string& value) {
+  const std::string text = Trim(value);
+  if (text.empty()) return std::nullopt;
+  char* end = nullptr;
+  const double seconds = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() && *end == '\0') {
+    if (std::isfinite(seconds) && seconds >= 0) return seconds;
+    return std::nullopt;
+  }
+  const std::time_t when = curl_getdate(text.c_str(), nullptr);
+  if (when < 0) return std::nullopt;
+  return std::max(0.0, std::difftime(when, std::time(nullptr)));
+}
+
+HttpJsonClient::HttpJsonClient(OpenAiConfig config)
+    : config_(std::move(config)), base_url_(config_.base_url), rng_(config_.retry.seed) {
+  while (!base_url_.empty() && base_url_.back() == '/') base_url_.pop_back();
+  InitCurlOnce();
+}
+
+std::string HttpJsonClient::Scrub(std::string text) const {
+  const std::string& key = config_.api_key;
+  if (key.empty()) return text;
+  for (auto at = text.find(key); at != std::string::npos; at = text.find(key, at)) {
+    text.replace(at, key.size(), "***");
+  }
+  return text;
+}
+
+HttpAttempt HttpJsonClient::PostOnce(const std::string& url, const std::string& payload) const {
+  HttpAttempt attempt;
+  CURL* curl = curl_easy_init();
+  if (curl == nullptr) {
+    attempt.curl_code = CURLE_FAILED_INIT;
+    attempt.curl_message = "libcurl could not create a handle";
+    return attempt;
+  }
+  curl_slist* headers = nullptr;
+  headers = curl_slist_append(headers, "Content-Type: application/json");
+  headers = curl_slist_append(headers, "Accept: application/json");
+  headers = curl_slist_append(headers, "User-Agent: kecra");
+  if (!config_.api_key.empty()) {
+    const std::string auth = "Authorization: Bearer " + config_.api_key;
+    headers = curl_slist_append(headers, auth.c_str());
+  }
+  char error_buffer[CURL_ERROR_SIZE] = {0};
+  curl_easy_setopt(curl, CURLOPT_URL, url.c_str());
+  curl_easy_setopt(curl, CURLOPT_POST, 1L);
+  curl_easy_setopt(curl, CURLOPT_POSTFIELDS, payload.data());
+  curl_easy_setopt(curl, CURLOPT_POSTFIELDSIZE_LARGE, static_cast<curl_off_t>(payload.size()));
+  curl_easy_setopt(curl, CURLOPT_HTTPHEADER, headers);
+  curl_easy_setopt(curl, CURLOPT_WRITEFUNCTION, AppendBody);
+  curl_easy_setopt(curl, CURLOPT_WRITEDATA, &attempt.body);
+  curl_easy_setopt(curl, CURLOPT_HEADERFUNCTION, ReadHeader);
+  curl_easy_setopt(curl, CURLOPT_HEADERDATA, &attempt);
+  curl_easy_setopt(curl, CURLOPT_ERRORBUFFER, error_buffer);
+  curl_easy_setopt(curl, CURLOPT_NOSIGNAL, 1L);  // thread safe timeouts
+  curl_easy_setopt(curl, CURLOPT_CONNECTTIMEOUT_MS, static_cast<long>(config_.connect_timeout.count()));
+  curl_easy_setopt(curl, CURLOPT_TIMEOUT_MS, static_cast<long>(config_.total_timeout.count()));
+  curl_easy_setopt(curl, CURLOPT_ACCEPT_ENCODING, "");  // whatever libcurl can decode
+  if (std::getenv("no_proxy") == nullptr && std::getenv("NO_PROXY") == nullptr) {
+    curl_easy_setopt(curl, CURLOPT_NOPROXY, "localhost,127.0.0.1,::1");  // local servers direct
+  }
+  const CURLcode code = curl_easy_perform(curl);
+  attempt.curl_code = code;
+  if (code == CURLE_OK) {
+    curl_easy_getinfo(curl, CURLINFO_RESPONSE_CODE, &attempt.status);
+  } else {
+    attempt.curl_message = error_buffer[0] != '\0' ? error_buffer : curl_easy_strerror(code);
+  }
+  curl_slist_free_all(headers);
+  curl_easy_cleanup(curl);
+  return attempt;
+}
+
+std::chrono::milliseconds HttpJsonClient::Backoff(int retry,
+                                                  const std::optional<double>& retry_after_s) {
+  const RetryPolicy& policy = config_.retry;
+  if (retry_after_s) {
+    const double ms = *retry_after_s * 1000.0;
+    if (ms <= static_cast<double>(policy.max_retry_after.count())) {
+      return std::chrono::milliseconds(static_cast<std::int64_t>(std::ceil(ms)));
+    }
+  }
+  double ms = static_cast<double>(policy.initial_backoff.count()) *
+              std::pow(policy.backoff_multiplier, retry - 1);
+  ms = std::min(ms, static_cast<double>(policy.max_backoff.count()));
+  double factor = 1.0;
+  if (policy.jitter > 0) {
+    std::lock_guard<std::mutex> lock(rng_mutex_);
+    std::uniform_real_distribution<double> uniform(-policy.jitter, policy.jitter);
+    factor += uniform(rng_);
+  }
+  return std::chrono::milliseconds(static_cast<std::int64_t>(std::llround(ms * factor)));
+}
+
+HttpJsonAnswer HttpJsonClient::Post(const std::string& endpoint, const nlohmann::json& body) {
+  const std::string url = base_url_ + "/" + endpoint;
+  if (config_.api_key.empty() && config_.IsOpenAiApi()) {
+    throw LlmError(LlmErrorKind::kAuth, "no API key for " + url +
+                                            ": set OPENAI_API_KEY (it is read from the environment)");
+  }
+  const std::string payload = body.dump();
+  const auto start = std::chrono::steady_clock::now();
+  const int max_attempts = std::max(1, config_.retry.max_attempts);
+  HttpAttempt last;
+  int attempts = 0;
+  for (;;) {
+    ++attempts;
+    last = PostOnce(url, payload);
+    if (last.curl_code == CURLE_OK && last.status >= 200 && last.status < 300) break;
+    const bool retryable = last.curl_code == CURLE_OK
+                               ? IsRetryableStatus(last.status)
+                               : config_.retry.retry_transport_errors &&
+                                     IsTransportRetryable(last.curl_code);
+    if (!retryable || attempts >= max_attempts) break;
+    const std::chrono::milliseconds wait = Backoff(attempts, last.retry_after_s);
+    Log().warn("LLM call {} failed ({}); retry {} of {} in {} ms", url,
+               last.curl_code == CURLE_OK ? "HTTP " + std::to_string(last.status)
+                                          : Scrub(last.curl_message),
+               attempts, max_attempts - 1, wait.count());
+    std::this_thread::sleep_for(wait);
+  }
+  const double latency_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  if (last.curl_code != CURLE_OK) {
+    const std::string after = " (" + AttemptsText(attempts) + ")";
+    if (last.curl_code == CURLE_OPERATION_TIMEDOUT) {
+      throw LlmError(LlmErrorKind::kTimeout,
+                     "the LLM server at " + base_url_ + " did not answer " + endpoint +
+                         " in time (connect timeout " + std::to_string(config_.connect_timeout.count()) +
+                         " ms, total timeout " + std::to_string(config_.total_timeout.count()) +
+                         " ms)" + after + ": " + Scrub(last.curl_message));
+    }
+    throw LlmError(LlmErrorKind::kUnreachable,
+                   "cannot reach the LLM server at " + base_url_ + " (" + endpoint + "): " +
+                       Scrub(last.curl_message) + after + "; is it running and is the base URL right?");
+  }
+  const long status = last.status;
+  if (status < 200 || status >= 300) {
+    const std::string server_says = Scrub(ServerErrorMessage(last.body));
+    const std::string where = "the LLM server at " + base_url_ + " (" + endpoint + ")";
+    const std::string code = "HTTP " + std::to_string(status);
+    const int http_status = static_cast<int>(status);
+    if (status == 401 || status == 403) {
+      throw LlmError(LlmErrorKind::kAuth,
+                     where + " refused the credentials (" + code + "): " + server_says +
+                         "; check OPENAI_API_KEY",
+                     http_status);
+    }
+    if (status == 429) {
+      throw LlmError(LlmErrorKind::kRateLimited,
+                     where + " is rate limiting (" + code + ", " + AttemptsText(attempts) +
+                         "): " + server_says,
+                     http_status);
+    }
+    if (status == 408) {
+      throw LlmError(LlmErrorKind::kTimeout,
+                     where + " timed out (" + code + ", " + AttemptsText(attempts) + "): " + server_says,
+                     http_status);
+    }
+    if (IsRetryableStatus(status)) {
+      throw LlmError(LlmErrorKind::kServer,
+                     where + " failed (" + code + ", " + AttemptsText(attempts) + "): " + server_says,
+                     http_status);
+    }
+    throw LlmError(LlmErrorKind::kBadRequest,
+                   where + " rejected the request (" + code + "): " + server_says, http_status);
+  }
+  HttpJsonAnswer answer;
+  answer.body = nlohmann::json::parse(last.body, nullptr, /*allow_exceptions=*/false);
+  if (answer.body.is_discarded() || !answer.body.is_object()) {
+    std::string prefix = Scrub(last.body.substr(0, 120));
+    throw LlmError(LlmErrorKind::kMalformedResponse,
+                   "the LLM server at " + base_url_ + " answered " + endpoint +
+                       " with something that is not a JSON object (HTTP " + std::to_string(status) +
+                       ", " + std::to_string(last.body.size()) + " bytes): '" + prefix + "'",
+                   static_cast<int>(status));
+  }
+  answer.attempts = attempts;
+  answer.latency_s = latency_s;
+  return answer;
+}
+
+}  // namespace kecra::llm::detail
