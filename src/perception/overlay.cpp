@@ -16,7 +16,7 @@ cv::Mat DrawOverlay(const render::Frame& frame, const PerceptionResult& result) 
     const cv::Vec3b tint = kPalette[i % (sizeof(kPalette) / sizeof(kPalette[0]))];
     for (int idx : candidates[i].pixels) {
       cv::Vec3b& px = out.at<cv::Vec3b>(idx / w, idx % w);
-      for (int c = 0; c < 3; ++c) px[c] = static_cast<uchar>((px[c] + tint[c]) / 2);
+      for (int c = 0; c < 3; ++c) px[c] = static_cast<uchar>((2 * px[c] + tint[c]) / 3);
     }
   }
   const double font = std::max(0.35, out.cols / 1600.0);
