@@ -1,6 +1,6 @@
 # One static library per component; dependencies point one way:
 # core <- sim <- render <- perception <- llm/memory <- agent <- bench <- report <- cli.
-foreach(component core sim render perception llm memory agent runner report cli)
+foreach(component core sim scenario render perception llm memory agent runner report cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

@@ -12,7 +12,7 @@ function(kecra_add_test name)
 endfunction()
 
 # Tests mirror the components under src/.
-foreach(component core sim render perception llm memory agent runner report cli)
+foreach(component core sim scenario render perception llm memory agent runner report cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

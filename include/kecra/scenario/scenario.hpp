@@ -1,0 +1,149 @@
+// Scenario files (scenarios/*.yaml): the scene to load, the initial layout and its seeded
+// randomisation, the goal predicates, perturbations and the step cap. The schema is in
+// docs/scenarios.md. Loading is strict: every mistake is an InputError "FILE:LINE:COLUMN: ...".
+// World frame: x forward (away from the arms), y left, z up; metres, radians, seconds.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kecra/core/geometry.hpp"
+#include "kecra/sim/scene.hpp"
+
+namespace kecra::scenario {
+
+// Where one object starts: world-frame position of its body (centre), m, and yaw about world z,
+// rad; the object is upright.
+struct Placement {
+  std::string object;  // MJCF body name, e.g. "red_cube"
+  Vec3 position = Vec3::Zero();
+  double yaw = 0.0;
+};
+
+// An axis-aligned rectangle of the table top in the world frame, m.
+struct Zone {
+  std::string name;  // e.g. "right"
+  double x_min = 0.0, x_max = 0.0;
+  double y_min = 0.0, y_max = 0.0;
+  // Whether the world-frame point (x, y), m, lies inside (borders included).
+  bool Contains(double x, double y) const;
+};
+
+// Seeded randomisation of the layout: each object whose default position lies in a zone moves
+// by a uniform offset in [-jitter, jitter] in x and y, staying inside that zone and at least
+// min_separation (horizontal, centre to centre) from every other object on the table.
+struct Randomization {
+  std::uint64_t seed_offset = 0;  // mixed into the trial seed
+  double jitter = 0.03;           // m
+  double min_separation = 0.08;   // m
+  std::vector<Zone> zones;        // default: right {x 0.40..0.75, y -0.55..-0.25}, left mirrored
+  int max_tries = 1000;           // rejection-sampling attempts per object
+};
+
+// The kinds of goal predicate (closed set).
+enum class PredicateKind { kOnTop, kLeftOf, kRightOf, kInFrontOf, kBehind, kAt, kStacked, kUpright, kOnTable };
+// Scenario-file spelling of a kind, e.g. "on_top".
+const char* PredicateKindName(PredicateKind kind);
+
+// The frame in which a directional predicate (left_of, right_of, in_front_of, behind) is judged.
+enum class Frame { kWorld, kLeftArm, kRightArm, kCamera };
+// Scenario-file spelling of a frame, e.g. "left_arm".
+const char* FrameName(Frame frame);
+
+// One goal predicate, with names resolved to MJCF body names and defaults filled in.
+struct Predicate {
+  PredicateKind kind = PredicateKind::kOnTop;
+  // The subject(s): one object, or for kStacked all of them, bottom first.
+  std::vector<std::string> objects;
+  std::string reference;  // the reference object of on_top and the directional kinds, else empty
+  // on_top / stacked: horizontal tolerance, m; at: distance tolerance, m; upright: tilt
+  // tolerance, rad; on_table: vertical tolerance of the bottom against the table top, m.
+  double tolerance = 0.0;
+  double vertical_tolerance = 0.0;  // on_top / stacked: |bottom − reference top|, m
+  double min = 0.0;                 // directional: distance along the direction, m
+  double max = std::numeric_limits<double>::infinity();
+  double lateral_tolerance = 0.05;  // directional: |offset across the direction|, m
+  Vec3 position = Vec3::Zero();     // at: world-frame target of the object's centre, m
+  Frame frame = Frame::kWorld;      // directional kinds only
+  int line = 0;                     // 1-based line in the scenario file
+  // Human-readable statement, e.g. "red cube on top of blue cube (tolerance 1.5 cm)".
+  std::string Describe() const;
+};
+
+// The kinds of perturbation (closed set).
+enum class PerturbationKind { kSlip };
+// How a slip happens: the gripper loosens to an opening, or the held object is displaced.
+enum class SlipMode { kLoosen, kDisplace };
+
+// A perturbation the executor applies; exactly one of during_pose / at_time is set.
+struct Perturbation {
+  PerturbationKind kind = PerturbationKind::kSlip;
+  std::string object;             // MJCF body name
+  std::optional<int> during_pose; // 1-based index of the executed pose during which it fires
+  std::optional<double> at_time;  // simulation time, s
+  SlipMode mode = SlipMode::kLoosen;
+  double opening = 0.6;           // loosen: gripper opening in [0, 1] (1 = fully open)
+  double duration = 0.3;          // loosen: how long the gripper stays loosened, s
+  Vec3 offset = Vec3::Zero();     // displace: world-frame displacement of the object, m
+  int line = 0;                   // 1-based line in the scenario file
+};
+
+// A loaded, validated scenario.
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::filesystem::path path;        // the scenario file
+  std::filesystem::path model_path;  // the MJCF file (absolute)
+  int width = 640;                   // camera image size, px
+  int height = 360;
+  std::vector<Placement> layout;     // objects listed under scene.objects, in file order
+  std::optional<Randomization> randomize;
+  std::vector<Predicate> goal;
+  std::vector<Perturbation> perturbations;
+  int step_cap = 20;
+};
+
+// The MJCF file a scenario file names (scene.model, relative to assets/; default
+// mjcf/scene.xml), so that the caller can load the SceneModel before LoadScenario. Throws
+// InputError for an unreadable file, a YAML syntax error or a bad scene.model.
+std::filesystem::path ScenarioModelPath(const std::filesystem::path& path);
+
+// Loads and validates a scenario file against a loaded scene (object names, geometry). Strict:
+// unknown keys, wrong types, missing fields, bad names and bad values throw InputError
+// "FILE:LINE:COLUMN: what; expected ...".
+Scenario LoadScenario(const std::filesystem::path& path, const sim::SceneModel& scene);
+
+// A scenario together with the scene model it names.
+struct LoadedScenario {
+  std::unique_ptr<sim::SceneModel> model;
+  Scenario scenario;
+};
+// Reads the model path, loads the model, then loads the scenario against it.
+LoadedScenario LoadScenarioWithModel(const std::filesystem::path& path);
+
+// A scenario file name under the data directory's scenarios/, e.g. ScenarioPath("default").
+std::filesystem::path ScenarioPath(const std::string& name);
+
+// Default world-frame position of an object, m: the model's "ready" keyframe placement.
+Vec3 KeyframePosition(const sim::SceneModel& scene, int object);
+
+// World z of an object's centre when it rests upright on the table top, m.
+double RestingZ(const sim::SceneModel& scene, int object);
+
+// The initial layout of a trial: every object listed in the scenario plus every unlisted object
+// whose keyframe placement is on the table (objects left on the floor are omitted). Without a
+// randomize block the result does not depend on the seed; with one, the same seed gives the same
+// layout. Throws InputError if the randomisation cannot satisfy min_separation.
+std::vector<Placement> SampleLayout(const Scenario& scenario, const sim::SceneModel& scene,
+                                    std::uint64_t seed);
+
+// Places each object upright at its position and yaw (SetObjectPose) and calls Forward().
+void ApplyLayout(const std::vector<Placement>& layout, const sim::SceneModel& scene,
+                 sim::SceneState& state);
+
+}  // namespace kecra::scenario

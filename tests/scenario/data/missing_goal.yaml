@@ -1,0 +1,2 @@
+name: missing_goal
+description: no goal at all
