@@ -588,7 +588,7 @@ std::vector<Placement> SampleLayout(const Scenario& scenario, const sim::SceneMo
   std::mt19937_64 rng(SeedFor(HashCombine(seed, rnd.seed_offset), "scenario/layout/" + scenario.name));
   const double sep2 = rnd.min_separation * rnd.min_separation;
   constexpr int kRounds = 20;
-  std::string failed;
+  std::size_t failed = 0;
   for (int round = 0; round < kRounds; ++round) {
     std::vector<Placement> out = layout;
     std::vector<bool> placed(layout.size());
@@ -614,17 +614,15 @@ std::vector<Placement> SampleLayout(const Scenario& scenario, const sim::SceneMo
         ok = true;
         break;
       }
-      if (!ok) failed = layout[i].object;
+      if (!ok) failed = i;
     }
     if (ok) return out;
   }
-  throw InputError(scenario.path.string() + ": cannot place " + Display(failed) + " in zone '" +
-                   zone_of[static_cast<std::size_t>(std::find_if(layout.begin(), layout.end(), [&](const Placement& p) {
-                                                       return p.object == failed;
-                                                     }) - layout.begin())]->name +
-                   "' with jitter " + Cm(rnd.jitter) + " cm at least " + Cm(rnd.min_separation) +
-                   " cm from every other object after " + std::to_string(kRounds) + " x " +
-                   std::to_string(rnd.max_tries) + " tries; expected a smaller min_separation, a larger jitter or zone");
+  throw InputError(scenario.path.string() + ": cannot place " + Display(layout[failed].object) + " in zone '" +
+                   zone_of[failed]->name + "' with jitter " + Cm(rnd.jitter) + " cm at least " +
+                   Cm(rnd.min_separation) + " cm from every other object after " + std::to_string(kRounds) +
+                   " x " + std::to_string(rnd.max_tries) +
+                   " tries; expected a smaller min_separation, or a larger jitter or zone");
 }
 
 void ApplyLayout(const std::vector<Placement>& layout, const sim::SceneModel& scene, sim::SceneState& state) {

@@ -152,6 +152,9 @@ TEST(ScenarioLoadTest, BadValuesAreRejected) {
   ExpectError("min_above_max.yaml", 7, {"min 0.2 > max 0.1"});
   ExpectError("negative_tolerance.yaml", 3, {"tolerance is negative (-0.01)"});
   ExpectError("bad_slip.yaml", 5, {"neither during_pose nor at_time"});
+  ExpectError("duplicate_key.yaml", 5, {"duplicate key 'step_cap'"});
+  ExpectError("bad_position.yaml", 4, {"scene.objects.gear.position is a list of 1 values", "[x, y]"});
+  ExpectError("off_table.yaml", 4, {"(150.0, 0.0) cm is off the table"});
 }
 
 TEST(ScenarioLoadTest, MissingFileIsAnInputErrorNamingIt) {
