@@ -244,6 +244,20 @@ TEST_F(PredicatesTest, EvaluateGoalOfTheLongHorizonScenarioIsConsistent) {
   EXPECT_TRUE(goal.all_hold) << goal.Summary();
 }
 
+TEST_F(PredicatesTest, SettledPhysicsSatisfiesTheGoalOfTheSlipScenario) {
+  // A cube dropped 2 mm above the blue cube settles on it under contact physics; the tolerances of
+  // a real scenario file accept the settled state.
+  const Scenario s = LoadScenario(ScenarioPath("slip"), Scene());
+  ApplyLayout(SampleLayout(s, Scene(), 0), Scene(), state_);
+  const Vec3 blue = state_.ObjectPose(Id("blue_cube")).position;
+  Put("red_cube", blue + Vec3(0.004, 0.0, kEdge + 0.002));
+  state_.StepFor(1.0);
+  const GoalResult goal = EvaluateGoal(s.goal, Scene(), state_);
+  EXPECT_TRUE(goal.all_hold) << goal.Summary();
+  EXPECT_TRUE(OnTable(Scene(), state_, Id("blue_cube"), 0.01).holds);
+  EXPECT_FALSE(OnTable(Scene(), state_, Id("red_cube"), 0.01).holds);
+}
+
 TEST_F(PredicatesTest, EveryPredicateDescribesItself) {
   Predicate p = Directed(PredicateKind::kLeftOf, Frame::kCamera, 0.04, 0.15, 0.05);
   EXPECT_EQ(p.Describe(), "green cube left of purple cube in the camera frame, 4.0-15.0 cm away (lateral tolerance 5.0 cm)");
