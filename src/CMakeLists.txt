@@ -1,7 +1,7 @@
 # One static library per component; dependencies point one way:
 # core <- sim <- render <- perception <- llm/memory <- agent <- bench <- report <- cli.
-foreach(component core sim scenario render perception llm memory agent runner report cli)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
+foreach(component core sim motion scenario render perception llm memory agent runner report cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt AND NOT component IN_LIST KECRA_SKIP_COMPONENTS)
     add_subdirectory(${component})
   endif()
 endforeach()
