@@ -24,3 +24,11 @@ target_include_directories(kecra_llm_test PRIVATE ${PROJECT_SOURCE_DIR}/src/llm)
 target_compile_definitions(kecra_llm_test PRIVATE
   KECRA_LLM_EMBED_PROBE="$<TARGET_FILE:kecra_llm_embed_probe>")
 add_dependencies(kecra_llm_test kecra_llm_embed_probe)
+
+# `kecra llm ...` run as a user would (needs the kecra executable and the fake server).
+if(TARGET PkgConfig::HTTPLIB AND TARGET kecra_app)
+  kecra_add_test(kecra_llm_cli_test SOURCES llm_cli_test.cpp fake_openai_server.cpp
+                 LIBS kecra_llm PkgConfig::HTTPLIB Threads::Threads LABELS llm cli)
+  target_compile_definitions(kecra_llm_cli_test PRIVATE KECRA_BINARY="$<TARGET_FILE:kecra_app>")
+  add_dependencies(kecra_llm_cli_test kecra_app)
+endif()
