@@ -54,8 +54,7 @@ std::vector<CandidateMeasurement> MeasureCandidates(const render::Frame& frame,
     hs.reserve(cand.pixels.size());
     for (int idx : cand.pixels) {
       const int u = idx % w, v = idx / w;
-      const cv::Vec3f& p = segmentation.points.at<cv::Vec3f>(v, u);
-      const Vec3 world(p[0], p[1], p[2]);
+      const Vec3 world = frame.camera.Unproject(u + 0.5, v + 0.5, frame.depth.at<float>(v, u));
       const double ht = segmentation.heights.at<float>(v, u);
       hs.push_back(ht);
       depths.push_back(frame.depth.at<float>(v, u));

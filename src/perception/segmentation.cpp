@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -66,39 +67,37 @@ SegmentationResult SegmentFrame(const render::Frame& frame, const SegmentationOp
     return result;
   }
 
-  // Back-project every pixel with a depth return into the world frame.
-  result.points = cv::Mat(h, w, CV_32FC3, cv::Scalar(kNaN, kNaN, kNaN));
+  const auto t0 = std::chrono::steady_clock::now();
+  auto ms_since = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); };
+  // Heights need the plane; first back-project on the fly (no per-pixel point image is stored:
+  // the ray through pixel (u, v) at unit depth is row_start[v] + u * ray_step).
   result.heights = cv::Mat(h, w, CV_32FC1, cv::Scalar(kNaN));
   const Eigen::Matrix3d rot = cam.world_from_camera.linear();
   const Vec3 trans = cam.world_from_camera.translation();
-  const double near_limit = cam.znear * 1.001, far_limit = cam.zfar * 0.999;
-  std::vector<int> valid;
-  valid.reserve(static_cast<size_t>(w) * h);
-  for (int v = 0; v < h; ++v) {
-    const float* drow = frame.depth.ptr<float>(v);
-    cv::Vec3f* prow = result.points.ptr<cv::Vec3f>(v);
-    for (int u = 0; u < w; ++u) {
-      const double d = drow[u];
-      if (!std::isfinite(d) || d <= near_limit || d >= far_limit || d <= 0) continue;
-      const Vec3 p = rot * Vec3((u + 0.5 - cam.cx) / cam.fx * d, (v + 0.5 - cam.cy) / cam.fy * d, d) + trans;
-      prow[u] = cv::Vec3f(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
-      valid.push_back(v * w + u);
-    }
-  }
-  if (valid.size() < 100) {
-    result.message = "no table in view: only " + std::to_string(valid.size()) + " of " + std::to_string(w * h) +
+  const float near_limit = static_cast<float>(cam.znear * 1.001), far_limit = static_cast<float>(cam.zfar * 0.999);
+  const Vec3 ray_step = rot.col(0) / cam.fx;
+  std::vector<Vec3> row_start(h);
+  for (int v = 0; v < h; ++v) row_start[v] = rot * Vec3((0.5 - cam.cx) / cam.fx, (v + 0.5 - cam.cy) / cam.fy, 1.0);
+  const float* all_depths = frame.depth.ptr<float>(0);
+  auto depth_ok = [&](float d) { return d > near_limit && d < far_limit; };  // also rejects NaN
+  auto point_at = [&](int idx) -> Vec3 {
+    return trans + static_cast<double>(all_depths[idx]) * (row_start[idx / w] + (idx % w) * ray_step);
+  };
+  size_t valid_count = 0;
+  for (int idx = 0; idx < w * h; ++idx) valid_count += depth_ok(all_depths[idx]);
+  if (valid_count < 100) {
+    result.message = "no table in view: only " + std::to_string(valid_count) + " of " + std::to_string(w * h) +
                      " pixels have a depth return";
     return result;
   }
-  auto point_at = [&](int idx) {
-    const cv::Vec3f& p = result.points.at<cv::Vec3f>(idx / w, idx % w);
-    return Vec3(p[0], p[1], p[2]);
-  };
-
+  const double t_backproject = ms_since();
   // RANSAC over a fixed subsample of the valid pixels, with a local seeded RNG.
-  const size_t stride = std::max<size_t>(1, valid.size() / kMaxRansacSamples);
+  const size_t stride = std::max<size_t>(1, valid_count / kMaxRansacSamples);
   std::vector<Vec3> samples;
-  for (size_t i = 0; i < valid.size(); i += stride) samples.push_back(point_at(valid[i]));
+  for (size_t idx = 0, seen = 0; idx < static_cast<size_t>(w) * h; ++idx) {
+    if (!depth_ok(all_depths[idx])) continue;
+    if (seen++ % stride == 0) samples.push_back(point_at(static_cast<int>(idx)));
+  }
   std::mt19937_64 rng(o.seed);
   const double min_up = std::cos(o.max_table_tilt_deg * kPi / 180.0);
   TablePlane best;
@@ -139,20 +138,30 @@ SegmentationResult SegmentFrame(const render::Frame& frame, const SegmentationOp
     best.offset = refined.offset;
   }
 
+  const double t_ransac = ms_since();
   // Heights of every valid pixel; table inliers.
   int inliers = 0;
   double sq = 0.0;
-  for (int idx : valid) {
-    const double ht = best.Height(point_at(idx));
-    result.heights.at<float>(idx / w, idx % w) = static_cast<float>(ht);
-    if (std::abs(ht) < o.plane_tolerance_m) {
-      ++inliers;
-      sq += ht * ht;
+  float* all_heights = result.heights.ptr<float>(0);
+  const double height_at_camera = best.Height(trans);
+  const double height_step = best.normal.dot(ray_step);
+  for (int v = 0; v < h; ++v) {
+    const double row_rate = best.normal.dot(row_start[v]);  // height change per metre of depth at u = 0
+    for (int u = 0; u < w; ++u) {
+      const int idx = v * w + u;
+      const float d = all_depths[idx];
+      if (!depth_ok(d)) continue;
+      const double ht = height_at_camera + d * (row_rate + u * height_step);
+      all_heights[idx] = static_cast<float>(ht);
+      if (std::abs(ht) < o.plane_tolerance_m) {
+        ++inliers;
+        sq += ht * ht;
+      }
     }
   }
   best.inlier_pixels = inliers;
   best.rms_m = inliers > 0 ? std::sqrt(sq / inliers) : 0.0;
-  const double fraction = static_cast<double>(inliers) / static_cast<double>(valid.size());
+  const double fraction = static_cast<double>(inliers) / static_cast<double>(valid_count);
   if (fraction < o.min_table_fraction || std::acos(std::min(1.0, best.normal.z())) > o.max_table_tilt_deg * kPi / 180.0) {
     std::ostringstream msg;
     msg << "no table in view: the best horizontal plane holds " << inliers << " pixels (" << fraction * 100
@@ -163,15 +172,12 @@ SegmentationResult SegmentFrame(const render::Frame& frame, const SegmentationOp
   result.table = best;
 
   // Pixels above the table, grouped into 3-D connected clusters.
-  cv::Mat above(h, w, CV_8UC1, cv::Scalar(0));
-  for (int idx : valid) {
-    if (result.heights.at<float>(idx / w, idx % w) > o.min_object_height_m) above.at<uchar>(idx / w, idx % w) = 1;
-  }
+  const float min_height = static_cast<float>(o.min_object_height_m);
+  auto above = [&](int idx) { return all_heights[idx] > min_height; };  // false for NaN
+  const double gap_per_metre = 3.0 / cam.fx;
   auto connected_3d = [&](int a, int b) {
-    const cv::Vec3f& pa = result.points.at<cv::Vec3f>(a / w, a % w);
-    const cv::Vec3f& pb = result.points.at<cv::Vec3f>(b / w, b % w);
-    const double gap = o.neighbour_gap_m + 3.0 * frame.depth.at<float>(a / w, a % w) / cam.fx;
-    return cv::norm(pa - pb) < gap;
+    const double gap = o.neighbour_gap_m + gap_per_metre * all_depths[a];
+    return (point_at(a) - point_at(b)).squaredNorm() < gap * gap;
   };
   auto chroma_of = [&](int idx, double* cr, double* cg) {
     const cv::Vec3b& c = frame.rgb.at<cv::Vec3b>(idx / w, idx % w);
@@ -187,39 +193,44 @@ SegmentationResult SegmentFrame(const render::Frame& frame, const SegmentationOp
     if (!ca || !cb) return ca == cb;
     return std::hypot(ra - rb, ga - gb) < o.chroma_step;
   };
-  // Flood fill of `allowed` pixels from `seed` with a neighbour predicate; labels into `label`.
+  // Flood fill from `seed` over pixels that `allowed` admits (unvisited ones) and `linked` joins;
+  // writes `id` into `labels`. Clusters get ids >= 0, masks ids <= kFirstMaskId, -1 is unvisited.
   cv::Mat label(h, w, CV_32SC1, cv::Scalar(-1));
-  auto flood = [&](int seed, int id, const cv::Mat& allowed, auto&& linked) {
+  int* all_labels = label.ptr<int>(0);
+  constexpr int kFirstMaskId = -2;
+  auto flood = [&](cv::Mat& labels, int seed, int id, auto&& allowed, auto&& linked) {
     std::vector<int> out{seed};
-    label.at<int>(seed / w, seed % w) = id;
+    labels.at<int>(seed / w, seed % w) = id;
     for (size_t k = 0; k < out.size(); ++k) {
       const int idx = out[k], u = idx % w, v = idx / w;
       const int nbr[4][2] = {{u - 1, v}, {u + 1, v}, {u, v - 1}, {u, v + 1}};
       for (const auto& q : nbr) {
         if (q[0] < 0 || q[1] < 0 || q[0] >= w || q[1] >= h) continue;
         const int j = q[1] * w + q[0];
-        if (!allowed.at<uchar>(q[1], q[0]) || label.at<int>(q[1], q[0]) != -1) continue;
+        if (!allowed(j)) continue;
         if (!linked(idx, j)) continue;
-        label.at<int>(q[1], q[0]) = id;
+        labels.at<int>(q[1], q[0]) = id;
         out.push_back(j);
       }
     }
     return out;
   };
+  const double t_heights = ms_since();
   std::vector<Cluster> clusters;
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
-      if (above.at<uchar>(v, u) && label.at<int>(v, u) == -1) {
-        clusters.push_back({flood(v * w + u, static_cast<int>(clusters.size()), above, connected_3d)});
+      if (above(v * w + u) && label.at<int>(v, u) == -1) {
+        clusters.push_back({flood(label, v * w + u, static_cast<int>(clusters.size()),
+                                  [&](int j) { return all_labels[j] == -1 && above(j); }, connected_3d)});
       }
     }
   }
 
+  const double t_clusters = ms_since();
   const int min_pixels = std::max(
       6, static_cast<int>(std::lround(o.min_region_pixels_640 * (static_cast<double>(w) * h) / (640.0 * 360.0))));
   const Vec3 e1 = (Vec3::UnitX() - best.normal * best.normal.x()).normalized();
   const Vec3 e2 = best.normal.cross(e1);
-  cv::Mat region_label(h, w, CV_32SC1, cv::Scalar(-1));
   int kept_clusters = 0;
   for (size_t ci = 0; ci < clusters.size(); ++ci) {
     const std::vector<int>& px = clusters[ci].pixels;
@@ -257,7 +268,7 @@ SegmentationResult SegmentFrame(const render::Frame& frame, const SegmentationOp
           const int u = idx % w, v = idx / w;
           if (v + 1 >= h || label.at<int>(v + 1, u) == static_cast<int>(ci)) continue;
           const float d_below = frame.depth.at<float>(v + 1, u);
-          if (above.at<uchar>(v + 1, u) && d_below < frame.depth.at<float>(v, u) - 0.02f) {
+          if (above(idx + w) && d_below < frame.depth.at<float>(v, u) - 0.02f) {
             ++nearer;
           } else {
             ++open;
@@ -276,13 +287,13 @@ SegmentationResult SegmentFrame(const render::Frame& frame, const SegmentationOp
     }
     ++kept_clusters;
     // Split the cluster by chromaticity (and 3-D continuity) into one mask per object.
-    cv::Mat allowed(h, w, CV_8UC1, cv::Scalar(0));
-    for (int idx : px) allowed.at<uchar>(idx / w, idx % w) = 1;
-    std::swap(label, region_label);
+    const int cluster_id = static_cast<int>(ci);
     for (int seed : px) {
-      if (label.at<int>(seed / w, seed % w) != -1) continue;
-      std::vector<int> region = flood(seed, static_cast<int>(result.candidates.size()) + 1000000, allowed,
-                                      [&](int a, int b) { return connected_3d(a, b) && same_colour(a, b); });
+      if (all_labels[seed] != cluster_id) continue;  // already in a mask
+      const int mask_id = kFirstMaskId - static_cast<int>(result.candidates.size());
+      std::vector<int> region = flood(
+          label, seed, mask_id, [&](int j) { return all_labels[j] == cluster_id; },
+          [&](int a, int b) { return connected_3d(a, b) && same_colour(a, b); });
       if (static_cast<int>(region.size()) < min_pixels) continue;
       Candidate cand;
       std::sort(region.begin(), region.end());
@@ -299,8 +310,9 @@ SegmentationResult SegmentFrame(const render::Frame& frame, const SegmentationOp
       cand.bottom_occluded = occluded;
       result.candidates.push_back(std::move(cand));
     }
-    std::swap(label, region_label);
   }
+  Log().debug("perception: segmentation stages (cumulative ms): back-projection {:.1f}, RANSAC {:.1f}, heights {:.1f}, "
+              "clusters {:.1f}, masks {:.1f}", t_backproject, t_ransac, t_heights, t_clusters, ms_since());
   Log().debug("perception: table normal ({:.4f}, {:.4f}, {:.4f}) offset {:.4f}, {} inliers; {} clusters, {} kept, {} candidates",
               best.normal.x(), best.normal.y(), best.normal.z(), best.offset, inliers, clusters.size(),
               kept_clusters, result.candidates.size());

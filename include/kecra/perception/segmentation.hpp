@@ -55,7 +55,6 @@ struct SegmentationResult {
   std::vector<Candidate> candidates;
   std::string message;              // why the result is empty, or "" when it is not
   int rejected_clusters = 0;        // clusters dropped as implausible (arms, border, floating)
-  cv::Mat points;                   // CV_32FC3 world points, m (NaN where depth is invalid)
   cv::Mat heights;                  // CV_32FC1 height above the table, m (NaN where invalid)
 };
 
