@@ -83,3 +83,33 @@ TEST(CliTest, InvalidModelFileIsReportedWithMujocosMessage) {
 
 }  // namespace
 }  // namespace kecra
+
+namespace kecra {
+namespace {
+
+TEST(CliExecTest, RunsAPoseListAndJudgesTheGoal) {
+  const std::string poses = std::string(KECRA_SOURCE_DIR) + "/scenarios/poses/red_on_blue.json";
+  const auto result = RunKecra("exec default " + poses);
+  EXPECT_EQ(result.status, 0) << result.output;
+  EXPECT_NE(result.output.find("verdict: goal met"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("right gripper closed on red cube"), std::string::npos) << result.output;
+}
+
+TEST(CliExecTest, MalformedPoseFileNamesThePoseAndExitsTwo) {
+  const fs::path dir = TempDir();
+  const fs::path file = dir / "bad.json";
+  { FILE* f = fopen(file.c_str(), "w"); fputs("[[0.5, 0, 0.1, 0, 3.14, 0, 0, 1], [0.5, 0, 0.1, 0, 3.14, 0, 2, 1]]", f); fclose(f); }
+  const auto result = RunKecra("exec default " + file.string());
+  EXPECT_EQ(result.status, 2) << result.output;
+  EXPECT_NE(result.output.find("pose 1: arm must be 0 (right) or 1 (left), got 2"), std::string::npos) << result.output;
+  fs::remove_all(dir);
+}
+
+TEST(CliExecTest, UnknownScenarioExitsTwo) {
+  const auto result = RunKecra("exec no_such_scenario /dev/null");
+  EXPECT_EQ(result.status, 2) << result.output;
+  EXPECT_NE(result.output.find("no_such_scenario"), std::string::npos) << result.output;
+}
+
+}  // namespace
+}  // namespace kecra

@@ -1,0 +1,157 @@
+// `kecra exec SCENARIO POSES.json`: runs a pose list in physics on a scenario and prints the goal's
+// verdicts; optionally records the scene camera to a video (or a PNG sequence without a codec).
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+#include <sstream>
+
+#include "commands.hpp"
+#include "kecra/core/error.hpp"
+#include "kecra/motion/executor.hpp"
+#include "kecra/render/image_io.hpp"
+#include "kecra/render/renderer.hpp"
+#include "kecra/scenario/predicates.hpp"
+#include "kecra/scenario/scenario.hpp"
+
+namespace kecra::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A scenario given as a path, or as a name under scenarios/ ("handover").
+fs::path ResolveScenario(const std::string& argument) {
+  if (fs::exists(argument)) return argument;
+  const fs::path named = scenario::ScenarioPath(argument);
+  if (fs::exists(named)) return named;
+  throw InputError("scenario '" + argument + "' not found (neither a file nor " + named.string() + ")");
+}
+
+// Scenario slips as executor events (the scenario counts poses from 1, the executor from 0).
+std::vector<motion::SlipEvent> SlipsOf(const scenario::Scenario& s, const sim::SceneModel& scene) {
+  std::vector<motion::SlipEvent> slips;
+  for (const scenario::Perturbation& p : s.perturbations) {
+    motion::SlipEvent slip;
+    slip.object = *scene.FindObject(p.object);
+    slip.mode = p.mode == scenario::SlipMode::kLoosen ? motion::SlipEvent::Mode::kLoosen : motion::SlipEvent::Mode::kDisplace;
+    if (p.during_pose) slip.during_pose = *p.during_pose - 1;
+    slip.at_time = p.at_time;
+    slip.opening = p.opening;
+    slip.duration = p.duration;
+    slip.offset = p.offset;
+    slips.push_back(slip);
+  }
+  return slips;
+}
+
+// Writes rendered frames to a video file, or to numbered PNGs beside it when no codec opens.
+class Recorder {
+ public:
+  Recorder(const sim::SceneModel& scene, const fs::path& path, int width, int height, double fps)
+      : path_(path), renderer_(render::Renderer::Create(scene, {width, height})) {
+    const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
+    if (!fs::is_directory(folder)) throw InputError("cannot write video '" + path.string() + "': no folder " + folder.string());
+    writer_.open(path.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, cv::Size(width, height));
+    if (!writer_.isOpened()) {
+      frames_folder_ = path;
+      frames_folder_.replace_extension();
+      frames_folder_ += "_frames";
+      fs::create_directories(frames_folder_);
+      std::cerr << "kecra: no video codec for " << path << "; writing PNG frames to " << frames_folder_ << "\n";
+    }
+  }
+  void Record(const sim::SceneState& state) {
+    const render::Frame frame = renderer_->Render(state);
+    if (writer_.isOpened()) {
+      cv::Mat bgr;
+      cv::cvtColor(frame.rgb, bgr, cv::COLOR_RGB2BGR);
+      writer_.write(bgr);
+    } else {
+      std::ostringstream name;
+      name << "frame_" << std::setw(5) << std::setfill('0') << count_ << ".png";
+      render::WriteRgb(frames_folder_ / name.str(), frame.rgb);
+    }
+    ++count_;
+  }
+  int count() const { return count_; }
+  std::string destination() const { return writer_.isOpened() ? path_.string() : frames_folder_.string(); }
+
+ private:
+  fs::path path_, frames_folder_;
+  std::unique_ptr<render::Renderer> renderer_;
+  cv::VideoWriter writer_;
+  int count_ = 0;
+};
+
+class ExecCommand final : public Command {
+ public:
+  CLI::App* Register(CLI::App& app) override {
+    CLI::App* cmd = app.add_subcommand("exec", "Run a pose list in physics on a scenario and judge its goal");
+    cmd->add_option("scenario", scenario_, "Scenario file, or a name under scenarios/ (e.g. handover)")->required();
+    cmd->add_option("poses", poses_, "JSON pose list: [[x, y, z, roll, pitch, yaw, arm, gripper], ...]")->required();
+    cmd->add_option("--seed", seed_, "Layout seed (randomised scenarios); default: the scenario's seed 0")->capture_default_str();
+    cmd->add_option("--video", video_, "Record the scene camera to this .mp4 (PNG frames if no codec)");
+    cmd->add_option("--fps", fps_, "Video frame rate")->capture_default_str();
+    return cmd;
+  }
+
+  int Run() override {
+    const fs::path path = ResolveScenario(scenario_);
+    scenario::LoadedScenario loaded = scenario::LoadScenarioWithModel(path);
+    const sim::SceneModel& scene = *loaded.model;
+    const scenario::Scenario& s = loaded.scenario;
+
+    std::ifstream file(poses_);
+    if (!file) throw InputError("cannot read pose file '" + poses_ + "'");
+    std::stringstream text;
+    text << file.rdbuf();
+    const motion::PoseListParse parse = motion::ParsePoseList(text.str());
+    if (!parse.ok()) {
+      std::string message = "pose file '" + poses_ + "' is malformed:";
+      for (const auto& issue : parse.issues) message += " " + issue.reason + ";";
+      throw InputError(message);
+    }
+
+    sim::SceneState state(scene);
+    scenario::ApplyLayout(scenario::SampleLayout(s, scene, seed_), scene, state);
+    state.StepFor(0.3);  // let the cubes settle
+
+    motion::ExecutorOptions options;
+    std::unique_ptr<Recorder> recorder;
+    if (!video_.empty()) {
+      recorder = std::make_unique<Recorder>(scene, video_, s.width, s.height, fps_);
+      options.frame_interval = 1.0 / fps_;
+      options.on_frame = [&recorder](const sim::SceneState& st) { recorder->Record(st); };
+    }
+    motion::Executor executor(scene, options);
+    const motion::ExecutionReport report = executor.Execute(state, parse.poses, SlipsOf(s, scene));
+    std::cout << "scenario " << s.name << " (" << path.string() << "), layout seed " << seed_ << "\n" << report.Summary();
+    if (report.status == motion::ExecutionStatus::kRejected) {
+      std::cerr << "kecra: the pose list was rejected before anything moved (see the issues above)\n";
+      return 2;
+    }
+    state.StepFor(0.5);
+    const scenario::GoalResult goal = scenario::EvaluateGoal(s.goal, scene, state);
+    std::cout << "goal:\n";
+    for (std::size_t i = 0; i < goal.results.size(); ++i) {
+      std::cout << "  [" << (goal.results[i].holds ? "ok" : "FAIL") << "] " << s.goal[i].Describe() << ": "
+                << goal.results[i].reason << "\n";
+    }
+    std::cout << "verdict: " << (goal.all_hold && report.ok() ? "goal met" : "goal not met") << " (wall "
+              << report.wall_seconds << " s, simulated " << report.sim_seconds << " s)\n";
+    if (recorder) std::cout << "video: " << recorder->count() << " frames to " << recorder->destination() << "\n";
+    return goal.all_hold && report.ok() ? 0 : 1;
+  }
+
+ private:
+  std::string scenario_, poses_, video_;
+  std::uint64_t seed_ = 0;
+  double fps_ = 30.0;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> MakeExecCommand() { return std::make_unique<ExecCommand>(); }
+
+}  // namespace kecra::cli
