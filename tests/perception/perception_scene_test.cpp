@@ -99,6 +99,20 @@ TEST_F(PerceptionSceneTest, FindsEveryCubeOnFiftyRandomLayouts) {
   std::cout << "worst position error " << worst_position << " m, worst size error " << worst_size << " m\n";
 }
 
+TEST_F(PerceptionSceneTest, FindsEveryCubeAtNominalResolution) {
+  auto renderer = render::Renderer::Create(*scene_, render::RenderOptions{1280, 720});
+  for (std::uint64_t seed : {100u, 101u, 102u}) {
+    state_->ResetToReady();
+    ApplyPlacements(*state_, RandomCubeLayout(*scene_, seed));
+    const render::Frame frame = renderer->Render(*state_, render::Channels::All());
+    const PerceptionMetrics m = EvaluatePerception(*state_, perceiver_->Perceive(frame, kCubes), frame.labels);
+    EXPECT_EQ(m.true_positives, 4) << "seed " << seed << "\n" << FormatMetrics(m);
+    EXPECT_EQ(m.false_positives, 0) << "seed " << seed << "\n" << FormatMetrics(m);
+    EXPECT_LT(m.max_position_error_m, 0.01) << FormatMetrics(m);
+    EXPECT_LT(m.max_size_error_m, 0.01) << FormatMetrics(m);
+  }
+}
+
 TEST_F(PerceptionSceneTest, DistractorsAreNotCalledCubesAndAbsentObjectsAreNotFound) {
   for (std::uint64_t seed : {3u, 17u, 42u}) {
     state_->ResetToReady();
