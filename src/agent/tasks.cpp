@@ -1,0 +1,152 @@
+#include "kecra/agent/tasks.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+namespace kecra::agent {
+namespace {
+
+constexpr const char* kActionNames[] = {"pick", "place", "handover", "move", "release", "ready"};
+constexpr const char* kTaskKeys[] = {"action", "object", "arm", "relation", "reference", "description"};
+
+bool IsRelation(const std::string& name) {
+  return std::any_of(std::begin(kRelations), std::end(kRelations), [&](const char* r) { return name == r; });
+}
+
+}  // namespace
+
+const char* ActionName(Action action) { return kActionNames[static_cast<int>(action)]; }
+
+std::optional<Action> ParseAction(std::string_view name) {
+  for (int i = 0; i < 6; ++i) {
+    if (name == kActionNames[i]) return static_cast<Action>(i);
+  }
+  return std::nullopt;
+}
+
+nlohmann::json SubTask::ToJson() const {
+  nlohmann::json j = {{"action", ActionName(action)}, {"object", object}, {"arm", arm}};
+  if (relation) j["relation"] = *relation;
+  if (reference) j["reference"] = *reference;
+  j["description"] = description;
+  return j;
+}
+
+std::optional<nlohmann::json> ExtractJson(std::string_view answer) {
+  for (std::size_t start = 0; start < answer.size(); ++start) {
+    if (answer[start] != '{' && answer[start] != '[') continue;
+    // Find the matching close bracket, skipping strings, then try to parse that span.
+    int depth = 0;
+    bool in_string = false;
+    for (std::size_t i = start; i < answer.size(); ++i) {
+      const char c = answer[i];
+      if (in_string) {
+        if (c == '\\') ++i;
+        else if (c == '"') in_string = false;
+        continue;
+      }
+      if (c == '"') in_string = true;
+      else if (c == '{' || c == '[') ++depth;
+      else if (c == '}' || c == ']') {
+        if (--depth == 0) {
+          auto parsed = nlohmann::json::parse(answer.substr(start, i - start + 1), nullptr, false);
+          if (!parsed.is_discarded()) return parsed;
+          break;
+        }
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+TaskListParse ParseTaskList(std::string_view answer) {
+  TaskListParse parse;
+  const auto json = ExtractJson(answer);
+  if (!json) {
+    parse.errors.push_back("the answer contains no JSON object; expected {\"tasks\": [...]}");
+    return parse;
+  }
+  const nlohmann::json* list = &*json;
+  if (json->is_object()) {
+    if (!json->contains("tasks")) {
+      parse.errors.push_back("the JSON object has no \"tasks\" list; expected {\"tasks\": [...]}");
+      return parse;
+    }
+    list = &(*json)["tasks"];
+  }
+  if (!list->is_array() || list->empty()) {
+    parse.errors.push_back("\"tasks\" must be a non-empty list of sub-task objects");
+    return parse;
+  }
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const nlohmann::json& item = (*list)[i];
+    const std::string label = "task " + std::to_string(i + 1);
+    if (!item.is_object()) {
+      parse.errors.push_back(label + " is not a JSON object");
+      continue;
+    }
+    for (const auto& [key, value] : item.items()) {
+      if (std::none_of(std::begin(kTaskKeys), std::end(kTaskKeys), [&](const char* k) { return key == k; })) {
+        parse.errors.push_back(label + " has an unknown field \"" + key + "\"");
+      }
+    }
+    const auto text = [&](const char* key) -> std::optional<std::string> {
+      if (!item.contains(key) || item[key].is_null()) return std::nullopt;
+      if (!item[key].is_string()) {
+        parse.errors.push_back(label + ": \"" + key + "\" must be a string");
+        return std::nullopt;
+      }
+      return item[key].get<std::string>();
+    };
+    SubTask task;
+    const auto action = text("action");
+    const auto parsed_action = action ? ParseAction(*action) : std::nullopt;
+    if (!parsed_action) {
+      parse.errors.push_back(label + ": \"action\" must be one of pick, place, handover, move, release, ready" +
+                             (action ? ", got \"" + *action + "\"" : std::string(", and is missing")));
+      continue;
+    }
+    task.action = *parsed_action;
+    task.object = text("object").value_or("");
+    task.arm = text("arm").value_or("");
+    task.relation = text("relation");
+    task.reference = text("reference");
+    task.description = text("description").value_or("");
+    if (task.object.empty() && task.action != Action::kReady && task.action != Action::kRelease) {
+      parse.errors.push_back(label + ": \"object\" is missing");
+    }
+    if (task.arm != "left" && task.arm != "right") {
+      parse.errors.push_back(label + ": \"arm\" must be \"left\" or \"right\", got \"" + task.arm + "\"");
+    }
+    if (task.relation && !IsRelation(*task.relation)) {
+      parse.errors.push_back(label + ": unknown relation \"" + *task.relation +
+                             "\"; use on_top, left_of, right_of, in_front_of, behind or at");
+    }
+    if ((task.action == Action::kPlace || task.action == Action::kMove) && (!task.relation || !task.reference)) {
+      parse.errors.push_back(label + ": a " + std::string(ActionName(task.action)) + " needs \"relation\" and \"reference\"");
+    }
+    parse.tasks.push_back(std::move(task));
+  }
+  return parse;
+}
+
+std::string FormatTaskList(const std::vector<SubTask>& tasks) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const SubTask& task : tasks) list.push_back(task.ToJson());
+  return nlohmann::json{{"tasks", list}}.dump();
+}
+
+std::string DescribeTaskList(const std::vector<SubTask>& tasks) {
+  std::ostringstream out;
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const SubTask& t = tasks[i];
+    out << i + 1 << ". " << ActionName(t.action) << " " << t.object;
+    if (t.relation) out << " " << *t.relation << (t.reference ? " " + *t.reference : "");
+    out << " with the " << t.arm << " arm";
+    if (!t.description.empty()) out << " - " << t.description;
+    out << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace kecra::agent
