@@ -1,6 +1,6 @@
 # One static library per component; dependencies point one way:
 # core <- sim <- render <- perception <- llm/memory <- agent <- bench <- report <- cli.
-foreach(component core sim motion scenario render perception llm memory agent operators planner runner report cli)
+foreach(component core graph sim motion scenario render perception llm memory agent operators planner runner report cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt AND NOT component IN_LIST KECRA_SKIP_COMPONENTS)
     add_subdirectory(${component})
   endif()
