@@ -1,2 +1,4 @@
-add_library(kecra_agent STATIC tasks.cpp)
-target_link_libraries(kecra_agent PUBLIC kecra_motion kecra_sim nlohmann_json::nlohmann_json)
+add_library(kecra_agent STATIC agent.cpp episode.cpp prompts.cpp tasks.cpp)
+target_link_libraries(kecra_agent
+  PUBLIC kecra_graph kecra_llm kecra_perception kecra_render kecra_scenario kecra_motion kecra_sim
+         nlohmann_json::nlohmann_json)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "kecra/core/error.hpp"
@@ -281,5 +282,48 @@ void SceneState::StepFor(double seconds) {
 }
 
 double SceneState::time() const { return data_->time; }
+
+namespace {
+
+// Sizes of the snapshot's arrays, in the order they are written.
+std::array<int, 6> SnapshotSizes(const mjModel* m) {
+  return {1, m->nq, m->nv, m->na, m->nu, m->nv};
+}
+
+}  // namespace
+
+std::string SceneState::SaveSnapshot() const {
+  const mjModel* m = model_.mj();
+  const std::array<int, 6> sizes = SnapshotSizes(m);
+  const mjtNum* arrays[6] = {&data_->time, data_->qpos, data_->qvel, data_->act, data_->ctrl, data_->qacc_warmstart};
+  std::string bytes;
+  const auto append = [&bytes](const void* p, std::size_t n) { bytes.append(static_cast<const char*>(p), n); };
+  for (int size : sizes) append(&size, sizeof(size));
+  for (std::size_t i = 0; i < sizes.size(); ++i) append(arrays[i], sizeof(mjtNum) * sizes[i]);
+  for (const auto& target : targets_) append(target.data(), sizeof(double) * target.size());
+  return bytes;
+}
+
+void SceneState::RestoreSnapshot(const std::string& bytes) {
+  const mjModel* m = model_.mj();
+  const std::array<int, 6> sizes = SnapshotSizes(m);
+  std::size_t expected = sizes.size() * sizeof(int) + sizeof(targets_);
+  for (int size : sizes) expected += sizeof(mjtNum) * size;
+  std::array<int, 6> stored{};
+  if (bytes.size() == expected) std::memcpy(stored.data(), bytes.data(), sizeof(stored));
+  if (bytes.size() != expected || stored != sizes) {
+    throw InputError("world snapshot of " + std::to_string(bytes.size()) + " bytes does not fit this model (nq " +
+                     std::to_string(m->nq) + ", nv " + std::to_string(m->nv) + ", expected " +
+                     std::to_string(expected) + " bytes)");
+  }
+  mjtNum* arrays[6] = {&data_->time, data_->qpos, data_->qvel, data_->act, data_->ctrl, data_->qacc_warmstart};
+  std::size_t offset = sizeof(stored);
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    std::memcpy(arrays[i], bytes.data() + offset, sizeof(mjtNum) * sizes[i]);
+    offset += sizeof(mjtNum) * sizes[i];
+  }
+  std::memcpy(targets_.data(), bytes.data() + offset, sizeof(targets_));
+  Forward();
+}
 
 }  // namespace kecra::sim

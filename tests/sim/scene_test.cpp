@@ -104,3 +104,24 @@ TEST(SceneTest, DivergingSimulationThrowsInsteadOfResettingSilently) {
 
 }  // namespace
 }  // namespace kecra::sim
+
+namespace kecra::sim {
+namespace {
+
+TEST(SceneSnapshotTest, RestoreGivesTheSameWorldAndTheSameFuture) {
+  auto scene = SceneModel::LoadDefault();
+  SceneState state(*scene);
+  state.StepFor(0.2);
+  const std::string snapshot = state.SaveSnapshot();
+  state.StepFor(0.5);
+  const Vec3 later = state.ObjectPose(0).position;
+  state.SetObjectPose(0, Vec3(0.7, -0.2, 1.3));
+  state.RestoreSnapshot(snapshot);
+  EXPECT_NEAR(state.time(), 0.2, 1e-12);
+  state.StepFor(0.5);
+  EXPECT_LT((state.ObjectPose(0).position - later).norm(), 1e-12);
+  EXPECT_THROW(state.RestoreSnapshot(snapshot.substr(1)), InputError);
+}
+
+}  // namespace
+}  // namespace kecra::sim

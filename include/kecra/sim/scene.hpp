@@ -151,6 +151,11 @@ class SceneState {
   Transform WorldToBase(ArmSide side, const Transform& world_pose) const;
   Transform BaseToWorld(ArmSide side, const Transform& base_pose) const;
 
+  // The whole dynamic state (time, qpos, qvel, act, ctrl, warm start, arm targets) as bytes, for
+  // checkpoints; RestoreSnapshot puts it back exactly. Throws InputError for bytes of another model.
+  std::string SaveSnapshot() const;
+  void RestoreSnapshot(const std::string& bytes);
+
   // Advances the physics by `steps` timesteps. Before each step the arms' controls are their
   // targets plus gravity and Coriolis feed-forward (q* + qfrc_bias/kp), so that the position
   // actuators hold poses against gravity. Throws SimulationError if the state diverges (MuJoCo's

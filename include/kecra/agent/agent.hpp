@@ -1,0 +1,118 @@
+// KECRA's state-graph agent (paper §3.2, Figure 3) on the graph engine: Plan Tasks → Confirm
+// Tasks ⇄ → Generate Poses → (Pose Fix)* → execute → Confirm Poses ⇄ → End, with every step
+// checkpointed (the world included) so that a thread can be rewound or resumed after a crash.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kecra/agent/episode.hpp"
+#include "kecra/agent/operator.hpp"
+#include "kecra/agent/prompts.hpp"
+#include "kecra/graph/runner.hpp"
+#include "kecra/llm/chat_model.hpp"
+#include "kecra/motion/executor.hpp"
+#include "kecra/perception/pipeline.hpp"
+#include "kecra/render/renderer.hpp"
+#include "kecra/scenario/scenario.hpp"
+
+namespace kecra::agent {
+
+// Where retrieval plugs in (the knowledge graph fills it); each returns example text for the
+// prompt's "Retrieved examples" section, or an empty string.
+class Retrieval {
+ public:
+  virtual ~Retrieval() = default;
+  // Plan Tasks: final task and pose lists of similar, mature past episodes.
+  virtual std::string PlanExamples(const std::string& instruction, const std::string& environment) = 0;
+  // Confirm Tasks: past task corrections similar to this one (before and after).
+  virtual std::string TaskCorrectionExamples(const std::string& instruction, const std::string& correction) = 0;
+  // Confirm Poses: past pose corrections similar to this one (before and after).
+  virtual std::string PoseCorrectionExamples(const std::string& instruction, const std::string& correction) = 0;
+};
+
+struct AgentConfig {
+  AgentMode mode = AgentMode::kKecra;
+  std::string model = "reference";  // the chat model name sent in requests
+  std::optional<double> temperature = 0.0;
+  std::optional<std::int64_t> seed;
+  int max_pose_fixes = 3;    // Pose Fix attempts per Generate Poses round
+  int max_task_reasks = 2;   // re-asks after a malformed Plan Tasks answer
+  int step_cap = 20;         // the paper's steps; the episode fails with kStepCap beyond it
+  bool oracle_perception = false;  // ablation: describe the scene from ground truth
+  std::vector<std::string> queries;  // object names perception looks for
+  std::filesystem::path image_dir;   // where checkpoint images go (empty: none)
+  std::string demonstrations;        // prompt-only: fixed demonstrations (text)
+};
+
+// The parts an agent works with; all must outlive it.
+struct AgentParts {
+  const sim::SceneModel* scene = nullptr;
+  sim::SceneState* world = nullptr;
+  render::Renderer* renderer = nullptr;
+  const perception::Perceiver* perceiver = nullptr;
+  llm::ChatModel* chat = nullptr;
+  graph::Checkpointer* checkpoints = nullptr;
+  Retrieval* retrieval = nullptr;                 // null: no retrieval (no-kg, prompt-only)
+  const std::vector<scenario::Predicate>* goal = nullptr;  // null: success = operator approval
+  std::vector<motion::SlipEvent> slips;           // perturbations during execution
+};
+
+class KecraAgent {
+ public:
+  // Builds the graph for `config.mode`. Throws InputError for missing parts or bad prompts.
+  KecraAgent(AgentParts parts, AgentConfig config, PromptLibrary prompts);
+  ~KecraAgent();
+
+  // Runs a whole episode on a new thread, asking `op` at each checkpoint. Bad input (an empty
+  // instruction, one that names no object in view) ends the episode with a clear detail.
+  EpisodeResult RunEpisode(const std::string& thread_id, const std::string& instruction, Operator& op);
+  // Rewind: resumes from an earlier checkpoint (a new branch; the world is restored), asking `op`
+  // if that checkpoint waits for an answer, and runs to the end.
+  EpisodeResult RewindTo(std::int64_t checkpoint_id, Operator& op);
+  // Resumes a thread after the process died, from its last checkpoint.
+  EpisodeResult ResumeThread(const std::string& thread_id, Operator& op);
+
+  // Step-wise use (the terminal): start, then answer interrupts one at a time.
+  graph::RunOutcome Start(const std::string& thread_id, const std::string& instruction);
+  graph::RunOutcome Answer(const std::string& thread_id, const OperatorAnswer& answer);
+  graph::RunOutcome Rewind(std::int64_t checkpoint_id, const std::optional<OperatorAnswer>& answer);
+  // Asks `op` about an interrupted outcome (builds the review a person would see).
+  OperatorAnswer Ask(const graph::RunOutcome& outcome, Operator& op);
+  // The episode's result as the outcome's state says.
+  EpisodeResult ResultOf(const graph::RunOutcome& outcome) const;
+
+  const AgentConfig& config() const { return config_; }
+
+ private:
+  class Nodes;
+  EpisodeResult Drive(graph::RunOutcome outcome, Operator& op);
+
+  AgentParts parts_;
+  AgentConfig config_;
+  PromptLibrary prompts_;
+  std::unique_ptr<Nodes> nodes_;
+  graph::StateGraph graph_;
+  std::unique_ptr<graph::WorldSnapshotter> snapshotter_;
+  std::unique_ptr<graph::Runner> runner_;
+};
+
+// Answers from a fixed list, in order (tests and scripted demos); throws InputError when it runs out.
+class ScriptedAnswers final : public Operator {
+ public:
+  explicit ScriptedAnswers(std::vector<OperatorAnswer> answers) : answers_(std::move(answers)) {}
+  OperatorAnswer ReviewTasks(const TaskReview& review) override;
+  OperatorAnswer ReviewPoses(const PoseReview& review) override;
+  std::string Describe() const override { return "scripted-list"; }
+  std::size_t used() const { return next_; }
+
+ private:
+  OperatorAnswer Next(const char* where);
+  std::vector<OperatorAnswer> answers_;
+  std::size_t next_ = 0;
+};
+
+}  // namespace kecra::agent
