@@ -84,7 +84,10 @@ INSTANTIATE_TEST_SUITE_P(Cases, PickPlaceTest,
                          ::testing::Values(PickPlaceCase{ArmSide::kRight, "red_cube", "blue_cube"},
                                            PickPlaceCase{ArmSide::kRight, "blue_cube", "red_cube"},
                                            PickPlaceCase{ArmSide::kLeft, "green_cube", "purple_cube"},
-                                           PickPlaceCase{ArmSide::kLeft, "purple_cube", "green_cube"}));
+                                           PickPlaceCase{ArmSide::kLeft, "purple_cube", "green_cube"}),
+                         [](const ::testing::TestParamInfo<PickPlaceCase>& info) {
+                           return std::string(info.param.object) + "_onto_" + info.param.target;
+                         });
 
 TEST_F(ManipulationTest, HandoverRightToLeftThenPlaceOnPurple) {
   int successes = 0;
