@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -257,8 +258,9 @@ void CheckDistinct(const Reader& r, const YAML::Node& at, const std::string& con
   if (a == b) r.Fail(at, context + " relates " + Display(a) + " to itself", "two different objects");
 }
 
-Predicate ParsePredicate(const Reader& r, const YAML::Node& item, int index, const sim::SceneModel& scene) {
-  const std::string where = "goal[" + std::to_string(index) + "]";
+Predicate ParsePredicate(const Reader& r, const YAML::Node& item, int index, const sim::SceneModel& scene,
+                         const std::string& list_name = "goal") {
+  const std::string where = list_name + "[" + std::to_string(index) + "]";
   static const std::vector<std::string> kKinds = {"on_top", "left_of", "right_of", "in_front_of", "behind",
                                                   "at", "stacked", "upright", "on_table"};
   if (!item.IsMap() || item.size() != 1) {
@@ -271,6 +273,7 @@ Predicate ParsePredicate(const Reader& r, const YAML::Node& item, int index, con
   const std::string context = where + "." + kind;
   Predicate p;
   p.line = kv.first.Mark().line + 1;
+  p.column = kv.first.Mark().column + 1;
   auto name_of = [&](const YAML::Node& n, const std::string& key) {
     return scene.objects()[r.Object(n, context + "." + key, scene)].name;
   };
@@ -401,12 +404,293 @@ Perturbation ParsePerturbation(const Reader& r, const YAML::Node& item, int inde
   return p;
 }
 
+// A directional kind from its scenario-file spelling, or nullopt.
+std::optional<PredicateKind> DirectionalKind(const std::string& name) {
+  if (name == "left_of") return PredicateKind::kLeftOf;
+  if (name == "right_of") return PredicateKind::kRightOf;
+  if (name == "in_front_of") return PredicateKind::kInFrontOf;
+  if (name == "behind") return PredicateKind::kBehind;
+  return std::nullopt;
+}
+
+bool IsDirectional(PredicateKind kind) {
+  return kind == PredicateKind::kLeftOf || kind == PredicateKind::kRightOf || kind == PredicateKind::kInFrontOf ||
+         kind == PredicateKind::kBehind;
+}
+
+Preferences ParsePreferences(const Reader& r, const YAML::Node& node) {
+  Preferences out;
+  r.CheckKeys(node, "preferences", {"beside", "next_to", "in_front_of", "next_to_distance"});
+  auto direction = [&](const char* key, PredicateKind& into) {
+    if (const YAML::Node value = node[key]) {
+      const std::string text = r.String(value, std::string("preferences.") + key);
+      const auto kind = DirectionalKind(text);
+      if (!kind) r.Fail(value, std::string("unknown meaning '") + text + "' of preferences." + key, "one of left_of, right_of, in_front_of, behind");
+      into = *kind;
+    }
+  };
+  direction("beside", out.beside);
+  direction("next_to", out.next_to);
+  direction("in_front_of", out.in_front_of);
+  if (const YAML::Node d = node["next_to_distance"]) {
+    out.next_to_distance = r.Number(d, "preferences.next_to_distance");
+    if (out.next_to_distance < 0.05 || out.next_to_distance > 0.20) {
+      r.Fail(d, "preferences.next_to_distance is " + d.Scalar() + " m", "a centre-to-centre distance in [0.05, 0.20] m (cubes are 5 cm)");
+    }
+  }
+  return out;
+}
+
+// Fails at the predicate's line and column in the file.
+[[noreturn]] void FailAt(const Reader& r, const Predicate& p, const std::string& what, const std::string& expected) {
+  throw InputError(r.path().string() + ":" + std::to_string(p.line) + ":" + std::to_string(std::max(p.column, 1)) +
+                   ": " + what + "; expected " + expected);
+}
+
+// One "a rests on b" fact of a goal (on_top, or a pair of a stack), with the predicate it came from.
+struct Support {
+  std::string upper, lower;
+  const Predicate* from;
+};
+
+// Rejects goals that no final state can satisfy: an object on two supports, two objects on one,
+// a support cycle, an object both on another and on the table, opposite directions to the same
+// reference, disjoint distance ranges, an on_top with a directional offset beyond its tolerance,
+// two distant `at` targets. `list` names the list for messages ("goal", "steps[1]").
+void CheckConsistent(const Reader& r, const std::vector<Predicate>& goal, const std::string& list) {
+  std::vector<Support> supports;
+  for (const Predicate& p : goal) {
+    if (p.kind == PredicateKind::kOnTop) supports.push_back({p.objects[0], p.reference, &p});
+    if (p.kind == PredicateKind::kStacked) {
+      for (std::size_t i = 1; i < p.objects.size(); ++i) supports.push_back({p.objects[i], p.objects[i - 1], &p});
+    }
+  }
+  for (std::size_t i = 0; i < supports.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      const Support& a = supports[j];
+      const Support& b = supports[i];
+      if (a.upper == b.upper && a.lower != b.lower) {
+        FailAt(r, *b.from, list + " puts " + Display(b.upper) + " on top of both " + Display(a.lower) + " (line " +
+                               std::to_string(a.from->line) + ") and " + Display(b.lower),
+               "one support per object");
+      }
+      if (a.lower == b.lower && a.upper != b.upper) {
+        FailAt(r, *b.from, list + " puts both " + Display(a.upper) + " (line " + std::to_string(a.from->line) + ") and " +
+                               Display(b.upper) + " on top of " + Display(b.lower),
+               "at most one object on top of another (a 5 cm top face holds one cube)");
+      }
+    }
+  }
+  // Cycles: follow upper -> lower; a chain longer than the number of supports loops.
+  for (const Support& start : supports) {
+    std::string at = start.lower;
+    for (std::size_t hops = 0; hops <= supports.size(); ++hops) {
+      const auto next = std::find_if(supports.begin(), supports.end(), [&](const Support& s) { return s.upper == at; });
+      if (next == supports.end()) break;
+      if (next->lower == start.upper) {
+        FailAt(r, *start.from, list + " makes a support cycle: " + Display(start.upper) + " rests on " + Display(start.lower) +
+                                   ", which ends up resting on " + Display(start.upper),
+               "supports that end on the table");
+      }
+      at = next->lower;
+    }
+  }
+  for (const Predicate& p : goal) {
+    if (p.kind != PredicateKind::kOnTable) continue;
+    for (const Support& s : supports) {
+      if (s.upper == p.objects[0]) {
+        FailAt(r, p, list + " wants " + Display(s.upper) + " on the table and on top of " + Display(s.lower) + " (line " +
+                         std::to_string(s.from->line) + ")",
+               "an object either on the table or on another");
+      }
+    }
+  }
+  for (std::size_t i = 0; i < goal.size(); ++i) {
+    const Predicate& b = goal[i];
+    if (IsDirectional(b.kind)) {
+      for (const Support& s : supports) {
+        if (s.upper == b.objects[0] && s.lower == b.reference && b.min > s.from->tolerance) {
+          FailAt(r, b, list + " wants " + Display(s.upper) + " on top of " + Display(s.lower) + " and at least " + Cm(b.min) +
+                           " cm " + PredicateKindName(b.kind) + " it (on_top tolerance " + Cm(s.from->tolerance) + " cm)",
+                 "a directional min within the on_top tolerance, or no on_top");
+        }
+      }
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      const Predicate& a = goal[j];
+      if (IsDirectional(a.kind) && IsDirectional(b.kind)) {
+        const bool same_pair = a.objects[0] == b.objects[0] && a.reference == b.reference;
+        const bool swapped = a.objects[0] == b.reference && a.reference == b.objects[0];
+        if (a.frame != b.frame) continue;
+        if ((same_pair && b.kind == Opposite(a.kind)) || (swapped && b.kind == a.kind)) {
+          FailAt(r, b, list + " wants " + Display(b.objects[0]) + " " + PredicateKindName(b.kind) + " " + Display(b.reference) +
+                           " but line " + std::to_string(a.line) + " wants " + Display(a.objects[0]) + " " +
+                           PredicateKindName(a.kind) + " " + Display(a.reference),
+                 "directions that do not contradict each other");
+        }
+        if (same_pair && b.kind == a.kind && (b.min > a.max || a.min > b.max)) {
+          FailAt(r, b, list + " gives " + Display(b.objects[0]) + " " + PredicateKindName(b.kind) + " " + Display(b.reference) +
+                           " the range " + Cm(b.min) + "-" + Cm(b.max) + " cm, disjoint from line " + std::to_string(a.line),
+                 "overlapping distance ranges");
+        }
+      }
+      if (a.kind == PredicateKind::kAt && b.kind == PredicateKind::kAt && a.objects[0] == b.objects[0] &&
+          (a.position - b.position).norm() > a.tolerance + b.tolerance) {
+        FailAt(r, b, list + " wants " + Display(b.objects[0]) + " at two points " + Cm((a.position - b.position).norm()) +
+                         " cm apart (lines " + std::to_string(a.line) + " and " + std::to_string(b.line) + ")",
+               "one target per object");
+      }
+    }
+  }
+}
+
+// Rejects a goal that needs an object somewhere no arm reaches: an `at` target, or the nominal
+// target of a directional predicate (the reference's default position plus the preferred
+// distance, clamped into [min, max], along the direction) whose reference the goal never moves.
+void CheckReachable(const Reader& r, const std::vector<Predicate>& goal, const std::vector<Predicate>& all_moves,
+                    const std::vector<Placement>& layout, const Preferences& prefs, const std::string& list) {
+  auto moved = [&](const std::string& name) {
+    return std::any_of(all_moves.begin(), all_moves.end(), [&](const Predicate& p) {
+      if (p.kind == PredicateKind::kStacked) return std::find(p.objects.begin() + 1, p.objects.end(), name) != p.objects.end();
+      return p.kind != PredicateKind::kUpright && p.kind != PredicateKind::kOnTable && p.objects[0] == name;
+    });
+  };
+  for (const Predicate& p : goal) {
+    std::optional<Vec3> target;
+    if (p.kind == PredicateKind::kAt) target = p.position;
+    if (IsDirectional(p.kind) && p.frame == Frame::kWorld && !moved(p.reference)) {
+      const auto ref = std::find_if(layout.begin(), layout.end(), [&](const Placement& pl) { return pl.object == p.reference; });
+      if (ref != layout.end()) {
+        const double d = std::clamp(prefs.next_to_distance, p.min, p.max);
+        target = ref->position + d * WorldDirection(p.kind);
+      }
+    }
+    if (target && !ReachingArm(target->x(), target->y())) {
+      FailAt(r, p, list + " needs " + Display(p.objects[0]) + " at (" + Cm(target->x()) + ", " + Cm(target->y()) +
+                       ") cm, which no arm reaches",
+             "a target inside an arm's reach: x in [35, 80] cm and |y| in [20, 60] cm");
+    }
+  }
+}
+
+// Lower-case words of a sentence (letters only; everything else separates words).
+std::vector<std::string> Words(const std::string& text) {
+  std::vector<std::string> out;
+  std::string word;
+  for (char c : text) {
+    if (std::isalpha(static_cast<unsigned char>(c))) {
+      word += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    } else if (!word.empty()) {
+      out.push_back(word);
+      word.clear();
+    }
+  }
+  if (!word.empty()) out.push_back(word);
+  return out;
+}
+
+// Checks that every colour word and object noun of an instruction names an object on the table.
+void CheckInstruction(const Reader& r, const YAML::Node& node, const std::string& text, const std::vector<Placement>& layout,
+                      const sim::SceneModel& scene, const std::string& context) {
+  static const std::vector<std::string> kColours = {"red", "blue", "green", "purple", "yellow", "orange", "black",
+                                                    "white", "pink", "brown", "grey", "gray", "cyan", "magenta", "violet"};
+  // Object nouns and the display-name word they refer to ("" for things this world never has).
+  static const std::vector<std::pair<std::string, std::string>> kNouns = {
+      {"cube", "cube"}, {"cubes", "cube"}, {"block", "cube"}, {"blocks", "cube"}, {"box", "cube"}, {"boxes", "cube"},
+      {"can", "can"}, {"cans", "can"}, {"beer", "can"}, {"gear", "gear"}, {"gears", "gear"}, {"cog", "gear"},
+      {"bottle", ""}, {"cup", ""}, {"mug", ""}, {"bowl", ""}, {"ball", ""}, {"sphere", ""}, {"plate", ""},
+      {"cylinder", ""}, {"pen", ""}, {"spoon", ""}, {"apple", ""}, {"banana", ""}, {"tray", ""}, {"basket", ""},
+      {"pyramid", ""}, {"cone", ""}, {"bolt", ""}, {"screw", ""}};
+  std::vector<std::string> present;  // display-name words of the objects on the table
+  std::vector<std::string> names;
+  for (const Placement& p : layout) {
+    const auto index = scene.FindObject(p.object);
+    if (!index) continue;
+    const std::string& display = scene.objects()[*index].display_name;
+    names.push_back(display);
+    for (const std::string& w : Words(display)) present.push_back(w);
+  }
+  auto has = [&](const std::string& w) { return std::find(present.begin(), present.end(), w) != present.end(); };
+  for (const std::string& w : Words(text)) {
+    const bool colour = std::find(kColours.begin(), kColours.end(), w) != kColours.end();
+    const auto noun = std::find_if(kNouns.begin(), kNouns.end(), [&](const auto& n) { return n.first == w; });
+    const bool unknown = (colour && !has(w)) || (noun != kNouns.end() && (noun->second.empty() || !has(noun->second)));
+    if (unknown) {
+      r.Fail(node, context + " mentions '" + w + "', which names no object on the table (\"" + text + "\")",
+             "an instruction about the objects on the table: " + Join(names));
+    }
+  }
+}
+
 // Uniform double in [lo, hi) from 53 bits of the generator (portable, unlike the distributions).
 double Uniform(std::mt19937_64& rng, double lo, double hi) {
   return lo + (hi - lo) * static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
 }
 
 }  // namespace
+
+const char* CategoryName(Category category) {
+  switch (category) {
+    case Category::kSingleArm: return "single_arm";
+    case Category::kCrossArm: return "cross_arm";
+    case Category::kLongHorizon: return "long_horizon";
+  }
+  return "?";
+}
+
+std::optional<Category> ParseCategory(const std::string& name) {
+  if (name == "single_arm") return Category::kSingleArm;
+  if (name == "cross_arm") return Category::kCrossArm;
+  if (name == "long_horizon") return Category::kLongHorizon;
+  return std::nullopt;
+}
+
+std::optional<PredicateKind> Preferences::Meaning(const std::string& word) const {
+  if (word == "beside") return beside;
+  if (word == "next to" || word == "next_to") return next_to;
+  if (word == "in front of" || word == "in_front_of") return in_front_of;
+  if (word == "behind") return Opposite(in_front_of);
+  return std::nullopt;
+}
+
+std::string Preferences::Describe() const {
+  std::ostringstream out;
+  out << "beside=" << PredicateKindName(beside) << " next_to=" << PredicateKindName(next_to) << "@" << std::fixed
+      << std::setprecision(2) << next_to_distance << " in_front_of=" << PredicateKindName(in_front_of);
+  return out.str();
+}
+
+Vec3 WorldDirection(PredicateKind kind) {
+  switch (kind) {
+    case PredicateKind::kLeftOf: return Vec3(0, 1, 0);
+    case PredicateKind::kRightOf: return Vec3(0, -1, 0);
+    case PredicateKind::kInFrontOf: return Vec3(1, 0, 0);
+    case PredicateKind::kBehind: return Vec3(-1, 0, 0);
+    default: return Vec3::Zero();
+  }
+}
+
+PredicateKind Opposite(PredicateKind kind) {
+  switch (kind) {
+    case PredicateKind::kLeftOf: return PredicateKind::kRightOf;
+    case PredicateKind::kRightOf: return PredicateKind::kLeftOf;
+    case PredicateKind::kInFrontOf: return PredicateKind::kBehind;
+    case PredicateKind::kBehind: return PredicateKind::kInFrontOf;
+    default: return kind;
+  }
+}
+
+const std::vector<Zone>& ReachZones() {
+  static const std::vector<Zone> kZones = {{"right", 0.35, 0.80, -0.60, -0.20}, {"left", 0.35, 0.80, 0.20, 0.60}};
+  return kZones;
+}
+
+std::optional<sim::ArmSide> ReachingArm(double x, double y) {
+  const auto& zones = ReachZones();
+  if (zones[0].Contains(x, y)) return sim::ArmSide::kRight;
+  if (zones[1].Contains(x, y)) return sim::ArmSide::kLeft;
+  return std::nullopt;
+}
 
 bool Zone::Contains(double x, double y) const { return x >= x_min && x <= x_max && y >= y_min && y <= y_max; }
 
@@ -477,7 +761,8 @@ std::filesystem::path ScenarioModelPath(const std::filesystem::path& path) {
 Scenario LoadScenario(const std::filesystem::path& path, const sim::SceneModel& scene) {
   const Reader r(path);
   const YAML::Node root = r.Parse();
-  r.CheckKeys(root, "the scenario", {"name", "description", "scene", "goal", "perturbations", "step_cap"});
+  r.CheckKeys(root, "the scenario", {"name", "description", "scene", "goal", "perturbations", "step_cap", "category",
+                                      "family", "instructions", "preferences", "steps"});
   Scenario s;
   s.path = path;
   s.name = r.String(r.Required(root, "name", "the scenario", "name: <scenario name>"), "name");
@@ -533,6 +818,62 @@ Scenario LoadScenario(const std::filesystem::path& path, const sim::SceneModel& 
     }
   }
   if (root["step_cap"]) s.step_cap = static_cast<int>(r.Integer(root["step_cap"], "step_cap", 1, 1000));
+
+  // Table 1 fields.
+  if (const YAML::Node cat = root["category"]) {
+    const std::string text = r.String(cat, "category");
+    s.category = ParseCategory(text);
+    if (!s.category) r.Fail(cat, "unknown category '" + text + "'", "one of single_arm, cross_arm, long_horizon");
+  }
+  s.family = root["family"] ? r.String(root["family"], "family") : s.name;
+  if (s.family.empty()) r.Fail(root["family"], "family is empty", "a non-empty family name");
+  if (const YAML::Node prefs = root["preferences"]) s.preferences = ParsePreferences(r, prefs);
+  const std::vector<Placement> layout = DefaultLayout(s, scene);
+  if (const YAML::Node list = root["instructions"]) {
+    if (!list.IsSequence() || list.size() != 5) {
+      r.Fail(list, "instructions is " + (list.IsSequence() ? "a list of " + std::to_string(list.size()) + " variants" : Shown(list)),
+             "a list of exactly 5 linguistic variants of the instruction");
+    }
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string context = "instructions[" + std::to_string(i) + "]";
+      const std::string text = r.String(list[i], context);
+      if (text.find_first_not_of(" \t") == std::string::npos) r.Fail(list[i], context + " is empty", "an instruction sentence");
+      for (std::size_t j = 0; j < s.instructions.size(); ++j) {
+        if (s.instructions[j] == text) {
+          r.Fail(list[i], context + " repeats instructions[" + std::to_string(j) + "]", "five different variants");
+        }
+      }
+      CheckInstruction(r, list[i], text, layout, scene, context);
+      s.instructions.push_back(text);
+      s.instruction_lines.push_back(list[i].Mark().line + 1);
+    }
+  } else if (s.category) {
+    r.Fail(root, "a Table 1 scenario (category " + std::string(CategoryName(*s.category)) + ") has no instructions",
+           "instructions: a list of exactly 5 linguistic variants");
+  }
+  std::vector<Predicate> all_moves = s.goal;
+  if (const YAML::Node steps = root["steps"]; steps && !steps.IsNull()) {
+    if (!steps.IsSequence() || steps.size() < 2) {
+      r.Fail(steps, "steps is " + Shown(steps) + (steps.IsSequence() ? " of " + std::to_string(steps.size()) : ""),
+             "a list of at least two predicates, one per step, in order");
+    }
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      Step step;
+      step.predicates.push_back(ParsePredicate(r, steps[i], static_cast<int>(i), scene, "steps"));
+      step.line = step.predicates.back().line;
+      all_moves.push_back(step.predicates.back());
+      s.steps.push_back(std::move(step));
+    }
+  }
+  if (s.category == Category::kLongHorizon && s.steps.size() < 2) {
+    r.Fail(root, "a long_horizon scenario has " + std::to_string(s.steps.size()) + " steps",
+           "steps: at least two predicates, one per step of the instruction");
+  }
+  CheckConsistent(r, s.goal, "goal");
+  CheckReachable(r, s.goal, all_moves, layout, s.preferences, "goal");
+  for (std::size_t i = 0; i < s.steps.size(); ++i) {
+    CheckReachable(r, s.steps[i].predicates, all_moves, layout, s.preferences, "steps[" + std::to_string(i) + "]");
+  }
   return s;
 }
 
@@ -560,8 +901,8 @@ double RestingZ(const sim::SceneModel& scene, int object) {
   return scene.table_top_z() + 0.5 * scene.objects().at(static_cast<std::size_t>(object)).extents.z();
 }
 
-std::vector<Placement> SampleLayout(const Scenario& scenario, const sim::SceneModel& scene, std::uint64_t seed) {
-  // The default layout: listed objects, then unlisted ones whose keyframe placement is on the table.
+std::vector<Placement> DefaultLayout(const Scenario& scenario, const sim::SceneModel& scene) {
+  // Listed objects, then unlisted ones whose keyframe placement is on the table.
   std::vector<Placement> layout = scenario.layout;
   const TableRect table = TableOf(scene);
   for (std::size_t i = 0; i < scene.objects().size(); ++i) {
@@ -573,6 +914,11 @@ std::vector<Placement> SampleLayout(const Scenario& scenario, const sim::SceneMo
                           key.x() <= table.x_max && key.y() >= table.y_min && key.y() <= table.y_max;
     if (on_table) layout.push_back({name, key, 0.0});
   }
+  return layout;
+}
+
+std::vector<Placement> SampleLayout(const Scenario& scenario, const sim::SceneModel& scene, std::uint64_t seed) {
+  std::vector<Placement> layout = DefaultLayout(scenario, scene);
   if (!scenario.randomize) return layout;
 
   const Randomization& rnd = *scenario.randomize;

@@ -67,9 +67,9 @@ TEST(LayoutTest, RandomisedLayoutIsSeededAndRespectsZonesAndSeparation) {
     SCOPED_TRACE(name);
     const Scenario s = LoadScenario(ScenarioPath(name), Scene());
     ASSERT_TRUE(s.randomize);
-    const auto base = SampleLayout(Scenario{s.name, s.description, s.path, s.model_path, s.width, s.height,
-                                            s.layout, std::nullopt, s.goal, s.perturbations, s.step_cap},
-                                   Scene(), 0);
+    Scenario fixed = s;
+    fixed.randomize.reset();
+    const auto base = SampleLayout(fixed, Scene(), 0);
     EXPECT_TRUE(Same(SampleLayout(s, Scene(), 42), SampleLayout(s, Scene(), 42)));
     int differing = 0;
     const auto first = SampleLayout(s, Scene(), 0);

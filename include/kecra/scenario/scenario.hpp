@@ -71,6 +71,7 @@ struct Predicate {
   Vec3 position = Vec3::Zero();     // at: world-frame target of the object's centre, m
   Frame frame = Frame::kWorld;      // directional kinds only
   int line = 0;                     // 1-based line in the scenario file
+  int column = 0;                   // 1-based column of the predicate's key
   // Human-readable statement, e.g. "red cube on top of blue cube (tolerance 1.5 cm)".
   std::string Describe() const;
 };
@@ -93,6 +94,36 @@ struct Perturbation {
   int line = 0;                   // 1-based line in the scenario file
 };
 
+// The Table 1 task categories (section 4.1 of the paper).
+enum class Category { kSingleArm, kCrossArm, kLongHorizon };
+// Scenario-file spelling of a category: "single_arm", "cross_arm" or "long_horizon".
+const char* CategoryName(Category category);
+// Parses a category spelling; nullopt if unknown.
+std::optional<Category> ParseCategory(const std::string& name);
+
+// The operator's hidden preferences: what the ambiguous spatial words of an instruction mean to
+// this operator. The planner never sees them; the scripted operator and the goal use them. Each
+// meaning is a directional kind (kLeftOf, kRightOf, kInFrontOf, kBehind) judged in the world frame
+// as the operator sees the table from behind the arms (left +y, right -y, in front +x).
+struct Preferences {
+  PredicateKind beside = PredicateKind::kLeftOf;        // "beside"
+  PredicateKind next_to = PredicateKind::kLeftOf;       // "next to", "by", "near"
+  PredicateKind in_front_of = PredicateKind::kInFrontOf;  // "in front of"; "behind" is its opposite
+  double next_to_distance = 0.09;  // how far "beside"/"next to" is, centre to centre, m
+  // What an ambiguous word means, e.g. Meaning("beside") == kLeftOf; nullopt for a word that is
+  // not one of beside, next to, in front of, behind.
+  std::optional<PredicateKind> Meaning(const std::string& word) const;
+  // Short form for records, e.g. "beside=left_of next_to=left_of@0.09 in_front_of=in_front_of".
+  std::string Describe() const;
+};
+
+// One step of a multi-step instruction: the predicates that hold once the step is done (used to
+// check that a plan does every step, in order; the episode is judged on `goal`).
+struct Step {
+  std::vector<Predicate> predicates;
+  int line = 0;  // 1-based line of the step in the scenario file
+};
+
 // A loaded, validated scenario.
 struct Scenario {
   std::string name;
@@ -106,7 +137,27 @@ struct Scenario {
   std::vector<Predicate> goal;
   std::vector<Perturbation> perturbations;
   int step_cap = 20;
+  // Table 1 fields (all optional for a plain scenario; see docs/scenarios.md).
+  std::optional<Category> category;
+  std::string family;                     // the instruction family (default: name)
+  std::vector<std::string> instructions;  // exactly five linguistic variants when present
+  std::vector<int> instruction_lines;     // 1-based line of each variant
+  Preferences preferences;                // the operator's hidden preferences
+  std::vector<Step> steps;                // in order; empty for a one-step instruction
 };
+
+// A directional kind's world-frame unit direction (+y for kLeftOf, -y kRightOf, +x kInFrontOf,
+// -x kBehind); zero for other kinds.
+Vec3 WorldDirection(PredicateKind kind);
+// The opposite directional kind (kLeftOf <-> kRightOf, kInFrontOf <-> kBehind); other kinds unchanged.
+PredicateKind Opposite(PredicateKind kind);
+
+// The axis-aligned areas of the table top each arm reaches with a grasp from above, world, m:
+// right {x 0.35..0.80, y -0.60..-0.20}, left mirrored. A goal that needs an object somewhere else
+// is rejected at load time.
+const std::vector<Zone>& ReachZones();
+// The arm whose reach zone holds the world point (x, y), m; nullopt when no arm reaches it.
+std::optional<sim::ArmSide> ReachingArm(double x, double y);
 
 // The MJCF file a scenario file names (scene.model, relative to assets/; default
 // mjcf/scene.xml), so that the caller can load the SceneModel before LoadScenario. Throws
@@ -134,6 +185,10 @@ Vec3 KeyframePosition(const sim::SceneModel& scene, int object);
 
 // World z of an object's centre when it rests upright on the table top, m.
 double RestingZ(const sim::SceneModel& scene, int object);
+
+// The default layout, without randomisation: every object listed in the scenario plus every
+// unlisted object whose keyframe placement is on the table.
+std::vector<Placement> DefaultLayout(const Scenario& scenario, const sim::SceneModel& scene);
 
 // The initial layout of a trial: every object listed in the scenario plus every unlisted object
 // whose keyframe placement is on the table (objects left on the floor are omitted). Without a

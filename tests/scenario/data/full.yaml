@@ -13,7 +13,7 @@ goal:
   - right_of: {object: green_cube, reference: purple_cube, frame: left_arm}
   - in_front_of: {object: green_cube, reference: purple_cube, frame: right_arm, max: 0.3}
   - behind: {object: green_cube, reference: purple_cube}
-  - at: {object: red_cube, position: [0.5, 0.0], tolerance: 0.02}
+  - at: {object: red_cube, position: [0.5, -0.3], tolerance: 0.02}
   - stacked: {objects: [blue_cube, red_cube, green_cube]}
   - upright: {object: red_cube, tolerance_deg: 5}
   - on_table: {object: gear}

@@ -1,0 +1,10 @@
+name: absent_distractor
+category: single_arm
+instructions:
+  - "Put the red cube on the blue cube."
+  - "Place the red cube onto the blue cube."
+  - "Stack the red cube on the blue cube."
+  - "Set the red cube on the blue cube, away from the beer can."
+  - "The red cube goes on top of the blue cube."
+goal:
+  - on_top: {object: red_cube, reference: blue_cube}

@@ -1,0 +1,3 @@
+name: on_top_of_itself
+goal:
+  - on_top: {object: red_cube, reference: red_cube}
