@@ -1,0 +1,114 @@
+#include "kecra/planner/language.hpp"
+
+#include <gtest/gtest.h>
+
+#include "kecra/core/error.hpp"
+#include "kecra/planner/prompt.hpp"
+#include "planner_fixture.hpp"
+
+namespace kecra::planner {
+namespace {
+
+const Lexicon& Lex() {
+  static const Lexicon lexicon = LoadLexicon(DefaultLexiconPath());
+  return lexicon;
+}
+
+std::vector<EnvObject> Objects() {
+  std::vector<EnvObject> out;
+  std::istringstream in(testing::Environment(testing::DefaultLayout()));
+  for (std::string line; std::getline(in, line);) {
+    if (auto o = ParseEnvironmentLine(line)) out.push_back(*o);
+  }
+  return out;
+}
+
+TEST(PlannerLanguageTest, ReadsPerceptionEnvironmentLines) {
+  const auto o = ParseEnvironmentLine(
+      "- The red cube is 0.051 m long, 0.050 m wide and 0.050 m high; its centre is at (0.501, -0.975, 0.010) m in "
+      "the left arm's base frame and at (0.501, 0.025, 0.010) m in the right arm's base frame.");
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->name, "red cube");
+  EXPECT_TRUE(o->found);
+  EXPECT_DOUBLE_EQ(o->centre.y, 0.025);
+  EXPECT_DOUBLE_EQ(o->size.x, 0.051);
+  const auto missing = ParseEnvironmentLine("- The yellow cube was not found.");
+  ASSERT_TRUE(missing);
+  EXPECT_FALSE(missing->found);
+  EXPECT_FALSE(ParseEnvironmentLine("Environment (perception: rendered RGB-D):"));
+}
+
+TEST(PlannerLanguageTest, SplitsClausesAndResolvesAnaphora) {
+  const auto p = ParseInstruction(Lex(), "Pick up the green block, put it onto the blue one and after that move it next to the purple box.",
+                                  Objects());
+  ASSERT_TRUE(p.understood);
+  ASSERT_EQ(p.steps.size(), 2u);
+  EXPECT_EQ(p.steps[0].object, "green cube");
+  EXPECT_EQ(p.steps[0].group, "on top");
+  EXPECT_EQ(p.steps[0].reference, "blue cube");
+  EXPECT_EQ(p.steps[1].object, "green cube");
+  EXPECT_EQ(p.steps[1].group, "next to");
+  EXPECT_EQ(p.steps[1].reference, "purple cube");
+}
+
+TEST(PlannerLanguageTest, ReadsFrontedDestinationsRelativeClausesAndBefore) {
+  const auto fronted = ParseInstruction(Lex(), "Next to the green block: that is where the red block goes.", Objects());
+  ASSERT_TRUE(fronted.understood);
+  ASSERT_EQ(fronted.steps.size(), 1u);
+  EXPECT_EQ(fronted.steps[0].object, "red cube");
+  EXPECT_EQ(fronted.steps[0].reference, "green cube");
+  const auto relative = ParseInstruction(Lex(), "Take the blue block, which is on the right, and set it onto the purple block.", Objects());
+  ASSERT_TRUE(relative.understood);
+  ASSERT_EQ(relative.steps.size(), 1u);
+  EXPECT_EQ(relative.steps[0].object, "blue cube");
+  EXPECT_EQ(relative.steps[0].reference, "purple cube");
+  const auto before = ParseInstruction(
+      Lex(), "Before stacking the red cube on the blue cube, put the green cube to the right of the purple cube.", Objects());
+  ASSERT_EQ(before.steps.size(), 2u);
+  EXPECT_EQ(before.steps[0].object, "green cube");
+  EXPECT_EQ(before.steps[1].object, "red cube");
+  const auto possessive = ParseInstruction(Lex(), "Move the red cube to the blue cube's left side.", Objects());
+  ASSERT_EQ(possessive.steps.size(), 1u);
+  EXPECT_EQ(possessive.steps[0].relation, "left_of");
+}
+
+TEST(PlannerLanguageTest, ReadsPreferencesReachAndCorrectionsInFeedback) {
+  FeedbackKnowledge kb;
+  ReadFeedback(Lex(),
+               {"by beside I mean on its left", "next to means within 8 cm",
+                "The right arm can't reach the purple cube, hand it over first.",
+                "the red cube is 3 cm short of the blue cube's top centre", "the green cube dropped"},
+               Objects(), "red cube", kb);
+  EXPECT_EQ(kb.preference.at("beside"), "left_of");
+  EXPECT_NEAR(kb.distance.at("next to"), 0.065, 1e-9);
+  EXPECT_TRUE(kb.unreachable.count({"right", "purple cube"}));
+  EXPECT_TRUE(kb.force_handover.count("purple cube"));
+  EXPECT_NEAR(kb.shortfall.at("red cube"), 0.03, 1e-9);
+  EXPECT_TRUE(kb.dropped.count("green cube"));
+  FeedbackKnowledge fix;
+  ReadFeedback(Lex(), {"No, it should go to the right of the blue cube."}, Objects(), "red cube", fix);
+  EXPECT_EQ(fix.relation_for.at("red cube"), "right_of");
+}
+
+TEST(PlannerLanguageTest, SimilarityMasksObjectWords) {
+  EXPECT_DOUBLE_EQ(InstructionSimilarity(Lex(), "Put the red cube on the blue cube", "put the green block on the purple box"), 1.0);
+  EXPECT_LT(InstructionSimilarity(Lex(), "Put the red cube on the blue cube", "Flibber wug"), 0.1);
+}
+
+TEST(PlannerLanguageTest, BadLexiconNamesFileAndKey) {
+  const auto path = std::filesystem::temp_directory_path() / "kecra_bad_lexicon.yaml";
+  {
+    std::ofstream out(path);
+    out << "version: 1\nsynonyms: {}\ncolours: [red]\nnouns: {cube: [cube]}\nanaphora: [it]\nverbs: {move: [put]}\n";
+  }
+  try {
+    LoadLexicon(path);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("verbs.stack"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace kecra::planner
