@@ -423,8 +423,10 @@ OperatorAnswer KecraAgent::Ask(const graph::RunOutcome& outcome, Operator& op) {
   const std::string where = outcome.interrupt.value("checkpoint", "");
   const int round = state[where == kConfirmTasks ? "task_round" : "pose_round"].get<int>();
   const std::string label = where + "_" + std::to_string(round);
+  if (outcome.interrupt.contains("message")) op.Notify(outcome.interrupt["message"]);
   if (where == kConfirmTasks) {
-    TaskReview review{state["instruction"], state["environment"], tasks, nodes_->Snapshot(outcome.thread_id, label), round};
+    TaskReview review{state["instruction"], state["environment"], tasks, nodes_->Snapshot(outcome.thread_id, label), round,
+                      outcome.thread_id, outcome.checkpoint_id};
     return op.ReviewTasks(review);
   }
   PoseReview review;
@@ -435,6 +437,8 @@ OperatorAnswer KecraAgent::Ask(const graph::RunOutcome& outcome, Operator& op) {
   review.world = parts_.world;
   review.image = nodes_->Snapshot(outcome.thread_id, label);
   review.round = round;
+  review.thread_id = outcome.thread_id;
+  review.checkpoint_id = outcome.checkpoint_id;
   return op.ReviewPoses(review);
 }
 
@@ -456,8 +460,45 @@ EpisodeResult KecraAgent::ResultOf(const graph::RunOutcome& outcome) const {
   return result;
 }
 
-EpisodeResult KecraAgent::Drive(graph::RunOutcome outcome, Operator& op) {
-  while (outcome.status == graph::RunStatus::kInterrupted) outcome = Answer(outcome.thread_id, Ask(outcome, op));
+graph::RunOutcome KecraAgent::AsItWas(std::int64_t checkpoint_id) {
+  const graph::Checkpoint checkpoint = parts_.checkpoints->Get(checkpoint_id);
+  if (checkpoint.world_snapshot) parts_.world->RestoreSnapshot(*checkpoint.world_snapshot);
+  graph::RunOutcome as_was;
+  as_was.status = checkpoint.info.status == graph::CheckpointStatus::kInterrupted ? graph::RunStatus::kInterrupted
+                                                                                  : graph::RunStatus::kEnded;
+  as_was.thread_id = checkpoint.info.thread_id;
+  as_was.checkpoint_id = checkpoint_id;
+  as_was.node = checkpoint.info.node;
+  as_was.state = checkpoint.state;
+  as_was.interrupt = checkpoint.interrupt;
+  return as_was;
+}
+
+EpisodeResult KecraAgent::Drive(graph::RunOutcome outcome, Operator& op, std::int64_t rewinding) {
+  while (outcome.status == graph::RunStatus::kInterrupted) {
+    const OperatorAnswer answer = Ask(outcome, op);
+    if (answer.rewind_to) {  // a person went back to an earlier checkpoint
+      try {
+        const graph::Checkpoint target = parts_.checkpoints->Get(*answer.rewind_to);
+        if (target.info.thread_id != outcome.thread_id) {
+          throw InputError("checkpoint " + std::to_string(*answer.rewind_to) + " belongs to thread '" +
+                           target.info.thread_id + "', not '" + outcome.thread_id + "'");
+        }
+        if (target.info.status == graph::CheckpointStatus::kInterrupted) {
+          outcome = AsItWas(*answer.rewind_to);
+          rewinding = *answer.rewind_to;
+        } else {
+          outcome = Rewind(*answer.rewind_to, std::nullopt);
+          rewinding = 0;
+        }
+      } catch (const InputError& e) {
+        op.Notify(e.what());
+      }
+      continue;
+    }
+    outcome = rewinding > 0 ? Rewind(rewinding, answer) : Answer(outcome.thread_id, answer);
+    rewinding = 0;
+  }
   return ResultOf(outcome);
 }
 
@@ -477,15 +518,8 @@ EpisodeResult KecraAgent::RunEpisode(const std::string& thread_id, const std::st
 EpisodeResult KecraAgent::RewindTo(std::int64_t checkpoint_id, Operator& op) {
   const graph::Checkpoint checkpoint = parts_.checkpoints->Get(checkpoint_id);
   if (checkpoint.info.status != graph::CheckpointStatus::kInterrupted) return Drive(Rewind(checkpoint_id, std::nullopt), op);
-  parts_.world->RestoreSnapshot(*checkpoint.world_snapshot);  // the operator judges the world as it was then
-  graph::RunOutcome as_was;
-  as_was.status = graph::RunStatus::kInterrupted;
-  as_was.thread_id = checkpoint.info.thread_id;
-  as_was.checkpoint_id = checkpoint_id;
-  as_was.node = checkpoint.info.node;
-  as_was.state = checkpoint.state;
-  as_was.interrupt = checkpoint.interrupt;
-  return Drive(Rewind(checkpoint_id, Ask(as_was, op)), op);
+  // The operator answers the checkpoint again, seeing the world as it was then.
+  return Drive(AsItWas(checkpoint_id), op, checkpoint_id);
 }
 
 EpisodeResult KecraAgent::ResumeThread(const std::string& thread_id, Operator& op) {

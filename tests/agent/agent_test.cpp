@@ -43,7 +43,7 @@ TEST_F(AgentTest, OneTaskCorrectionCostsTwoStepsAndReachesThePlanner) {
   ScriptedChatModel chat({Text(R"({"tasks": [{"action": "pick", "object": "red cube", "arm": "left"}]})"),
                           Text(testing::kRedOnBlueTasks), RedOnBluePoses()});
   auto agent = MakeAgent(chat);
-  ScriptedAnswers op({OperatorAnswer::Correct(correction), {true, approval}, OperatorAnswer::Approve()});
+  ScriptedAnswers op({OperatorAnswer::Correct(correction), OperatorAnswer{true, approval, std::nullopt}, OperatorAnswer::Approve()});
   const EpisodeResult result = agent->RunEpisode("t2", "put the red cube on the blue cube", op);
   EXPECT_EQ(result.status, EpisodeStatus::kSuccess) << result.detail;
   EXPECT_EQ(result.steps, 6);
@@ -235,6 +235,37 @@ TEST_F(AgentTest, CheckpointsSurviveAKilledProcessAndTheThreadResumes) {
   EXPECT_EQ(result.status, EpisodeStatus::kSuccess) << result.detail;
   EXPECT_EQ(result.steps, 4);
   EXPECT_TRUE(OnTopAfterResume(*world_, *loaded_.model));  // the world came back from the snapshot
+}
+
+}  // namespace
+}  // namespace kecra::agent
+
+#include <sstream>
+
+#include "kecra/agent/terminal_operator.hpp"
+
+namespace kecra::agent {
+namespace {
+
+TEST_F(AgentTest, TerminalOperatorCorrectsRewindsAndApproves) {
+  ScriptedChatModel chat({testing::Text(testing::kRedOnBlueTasks), testing::Text(testing::kRedOnBlueTasks),
+                          testing::Text(testing::kRedOnBlueTasks), RedOnBluePoses(), testing::Text(testing::kRedOnBlueTasks)});
+  auto agent = MakeAgent(chat);
+  // Correct once, look at the history, go back to the first Confirm Tasks (checkpoint 3: start,
+  // after Plan Tasks, the interrupt), answer it differently, then approve twice.
+  std::istringstream in("\nplease use the right arm\nhistory\nrewind 999\nrewind 3\nuse the right arm, gently\napprove\nyes\n");
+  std::ostringstream out;
+  TerminalOperator op(in, out, checkpoints_.get());
+  const EpisodeResult result = agent->RunEpisode("term", "put the red cube on the blue cube", op);
+  EXPECT_EQ(result.status, EpisodeStatus::kSuccess) << result.detail << out.str();
+  EXPECT_NE(out.str().find("Proposed sub-tasks:"), std::string::npos);
+  EXPECT_NE(out.str().find("checkpoint 3 (parent 2): confirm_tasks, interrupted"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("note: checkpoint 999 does not exist"), std::string::npos) << out.str();
+  EXPECT_NE(chat.UserPrompt(2).find("use the right arm, gently"), std::string::npos);
+  EXPECT_EQ(chat.UserPrompt(2).find("please use the right arm\""), std::string::npos);  // the other branch's words
+  std::istringstream ended("");
+  TerminalOperator quitter(ended, out, nullptr);
+  EXPECT_THROW(agent->RunEpisode("term2", "put the red cube on the blue cube", quitter), OperatorQuit);
 }
 
 }  // namespace

@@ -89,7 +89,11 @@ class KecraAgent {
 
  private:
   class Nodes;
-  EpisodeResult Drive(graph::RunOutcome outcome, Operator& op);
+  // Asks the operator at every interrupt until the run ends; while `rewinding` (a checkpoint id,
+  // 0 for none) is set, the answer resumes that checkpoint as a new branch.
+  EpisodeResult Drive(graph::RunOutcome outcome, Operator& op, std::int64_t rewinding = 0);
+  // The outcome stored at a checkpoint, with the world restored to it.
+  graph::RunOutcome AsItWas(std::int64_t checkpoint_id);
 
   AgentParts parts_;
   AgentConfig config_;

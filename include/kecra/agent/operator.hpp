@@ -3,7 +3,9 @@
 // (tests). An answer is "approve" or a correction in natural language.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,9 +18,11 @@ namespace kecra::agent {
 struct OperatorAnswer {
   bool approved = false;
   std::string correction;  // what is wrong, in the operator's words (empty when approved)
+  std::optional<std::int64_t> rewind_to;  // a person asks to go back to this checkpoint instead
 
-  static OperatorAnswer Approve() { return {true, ""}; }
-  static OperatorAnswer Correct(std::string text) { return {false, std::move(text)}; }
+  static OperatorAnswer Approve() { return {true, "", std::nullopt}; }
+  static OperatorAnswer Correct(std::string text) { return {false, std::move(text), std::nullopt}; }
+  static OperatorAnswer Rewind(std::int64_t checkpoint_id) { return {false, "", checkpoint_id}; }
 };
 
 // What a person sees at Confirm Tasks.
@@ -28,6 +32,8 @@ struct TaskReview {
   std::vector<SubTask> tasks;      // the proposed plan
   std::filesystem::path image;     // rendered scene at this checkpoint (may be empty)
   int round = 0;                   // 0 for the first plan, +1 per earlier correction
+  std::string thread_id;
+  std::int64_t checkpoint_id = 0;  // the checkpoint waiting for this answer
 };
 
 // What a person sees at Confirm Poses: the executed result in the (simulated) world.
@@ -39,6 +45,8 @@ struct PoseReview {
   const sim::SceneState* world = nullptr;   // the physical state after execution
   std::filesystem::path image;              // rendered scene after execution (may be empty)
   int round = 0;
+  std::string thread_id;
+  std::int64_t checkpoint_id = 0;
 };
 
 class Operator {
@@ -50,6 +58,8 @@ class Operator {
   virtual OperatorAnswer ReviewPoses(const PoseReview& review) = 0;
   // Short description for records, e.g. "scripted(seed 7, beside=left_of)".
   virtual std::string Describe() const = 0;
+  // A message for the operator (e.g. why an answer could not be used); ignored by default.
+  virtual void Notify(const std::string& message) { (void)message; }
 };
 
 }  // namespace kecra::agent
