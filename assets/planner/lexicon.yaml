@@ -161,6 +161,10 @@ feedback:
     back: [-1.0, 0.0]
     behind: [-1.0, 0.0]
     near: [-1.0, 0.0]
+    towards: [-1.0, 0.0]
+    toward: [-1.0, 0.0]
+    away: [1.0, 0.0]
+    out: [1.0, 0.0]
   # "N cm too far left" means the result is N cm left of the target: move the target the other way.
   overshoot_words: [too far, too much, past, beyond, over]
   shortfall_words: [short of, short, not far enough, too little, before]

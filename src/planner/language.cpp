@@ -442,7 +442,7 @@ std::optional<std::pair<std::string, bool>> FindDirection(const Lexicon& lex, co
     }
     if (best == 0) continue;
     bool negated = false;
-    for (std::size_t j = (i >= 3 ? i - 3 : 0); j < i; ++j) {
+    for (std::size_t j = from; j < i; ++j) {  // "not on its right", "wrong side: it is to the right of"
       if (MatchAt(t, j, lex.negations) > 0 || (t[j].size() > 3 && t[j].compare(t[j].size() - 3, 3, "n't") == 0)) {
         negated = true;
       }
@@ -517,7 +517,8 @@ void ReadFeedback(const Lexicon& lex, const std::vector<std::string>& lines, con
           }
         }
         const auto dir = FindDirection(lex, t, marker + marker_len, t.size());
-        const auto length = FindLength(lex, t, marker + marker_len);
+        auto length = FindLength(lex, t, marker + marker_len);
+        if (!length) length = FindLength(lex, t);  // "about 9 cm is what I mean"
         const std::string key = group.empty() ? "*" : group;
         if (dir && !dir->second) kb.preference[key] = dir->first;
         if (dir && dir->second) kb.excluded[key].insert(dir->first);
@@ -550,20 +551,31 @@ void ReadFeedback(const Lexicon& lex, const std::vector<std::string>& lines, con
         it_object = object;
         continue;
       }
-      // 5. A distance correction: "3 cm short of ...", "2 cm too far left".
-      if (const auto length = FindLength(lex, t)) {
+      // 5. A distance correction: "3 cm short of ...", "2.5 cm towards the arms and 1.0 cm to the
+      //    right" (where the object is against where it should be), or a distance along a relation
+      //    ("it is 4 cm to the left of the blue cube; ... about 9 cm").
+      if (const auto first_length = FindLength(lex, t)) {
         if (Contains(t, lex.shortfall_words)) {
-          kb.shortfall[object] = length->first;
+          kb.shortfall[object] = first_length->first;
+        } else if (std::adjacent_find(items.begin(), items.end(), [](const Item& a, const Item& b) {
+                     return a.type == Item::kRelation && b.type == Item::kMention;
+                   }) != items.end()) {
+          std::optional<double> wanted;
+          for (auto l = FindLength(lex, t); l; l = FindLength(lex, t, l->second + 1)) {
+            if (!wanted || (l->second > 0 && t[l->second - 1] == "about")) wanted = l->first;
+            if (l->second > 0 && t[l->second - 1] == "about") break;
+          }
+          if (wanted) kb.distance["*"] = *wanted;
         } else {
-          for (std::size_t i = 0; i < t.size(); ++i) {
-            for (const auto& [word, d] : lex.offset_directions) {
-              if (t[i] != word) continue;
-              // A sentence with a verb asks for a move that way; one without describes the error.
-              const double sign = HasVerb(items) && !Contains(t, lex.overshoot_words) ? 1.0 : -1.0;
+          // A sentence with a verb asks for a move that way; one without describes the error.
+          const double sign = HasVerb(items) && !Contains(t, lex.overshoot_words) ? 1.0 : -1.0;
+          for (auto l = FindLength(lex, t); l; l = FindLength(lex, t, l->second + 1)) {
+            for (std::size_t i = l->second + 1; i < t.size() && i < l->second + 8; ++i) {
+              const auto d = lex.offset_directions.find(t[i]);
+              if (d == lex.offset_directions.end()) continue;
               Point& shift = kb.target_shift[object];
-              shift.x += sign * d.first * length->first;
-              shift.y += sign * d.second * length->first;
-              i = t.size();
+              shift.x += sign * d->second.first * l->first;
+              shift.y += sign * d->second.second * l->first;
               break;
             }
           }

@@ -436,6 +436,15 @@ class Planner {
         u.relation = t.relation;
         u.reference = t.reference;
         u.group = group_of(t.object);
+        // Feedback given after this task list was approved overrides its relation.
+        const RelationGroup* g = lex_.FindGroup(u.group);
+        if (auto it = ctx_.now.relation_for.find(u.object); it != ctx_.now.relation_for.end()) {
+          u.relation = it->second;
+        } else if (auto p = ctx_.now.preference.find(u.group); g && p != ctx_.now.preference.end()) {
+          u.relation = p->second;
+        } else if (auto any = ctx_.now.preference.find("*"); g && g->readings.size() > 1 && any != ctx_.now.preference.end()) {
+          u.relation = any->second;
+        }
         if (!u.handover) {
           u.place_arm = t.arm.empty() ? u.pick_arm : t.arm;
           u.handover = u.place_arm != u.pick_arm;

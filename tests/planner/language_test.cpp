@@ -85,6 +85,17 @@ TEST(PlannerLanguageTest, ReadsPreferencesReachAndCorrectionsInFeedback) {
   EXPECT_TRUE(kb.force_handover.count("purple cube"));
   EXPECT_NEAR(kb.shortfall.at("red cube"), 0.03, 1e-9);
   EXPECT_TRUE(kb.dropped.count("green cube"));
+  FeedbackKnowledge pose;
+  ReadFeedback(Lex(), {"the red cube is 2.5 cm off the blue cube's top centre, 2.5 cm towards the arms and 1.0 cm to the right."},
+               Objects(), "red cube", pose);
+  EXPECT_NEAR(pose.target_shift.at("red cube").x, 0.025, 1e-9);
+  EXPECT_NEAR(pose.target_shift.at("red cube").y, 0.01, 1e-9);
+  FeedbackKnowledge side;
+  ReadFeedback(Lex(), {"wrong side: the red cube is to the right of the blue cube; I want it to the left of it, about 9 cm away."},
+               Objects(), "red cube", side);
+  EXPECT_EQ(side.preference.at("*"), "left_of");
+  EXPECT_FALSE(side.relation_for.count("red cube"));
+  EXPECT_NEAR(side.distance.at("*"), 0.09, 1e-9);
   FeedbackKnowledge fix;
   ReadFeedback(Lex(), {"No, it should go to the right of the blue cube."}, Objects(), "red cube", fix);
   EXPECT_EQ(fix.relation_for.at("red cube"), "right_of");
