@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -144,6 +145,25 @@ TEST_F(ReferencePlannerTest, FollowsAPreferenceStatedInTheFeedback) {
                               seed);
     EXPECT_EQ(Relation(right), "right_of") << right.dump();
   }
+}
+
+TEST_F(ReferencePlannerTest, ReadsFeedbackAsTheAgentQuotesIt) {
+  const std::string env = Environment(DefaultLayout());
+  const auto beside = Answer(testing::PlanTasks(
+      "Put the red cube beside the blue cube.", env,
+      "- The operator rejected an earlier plan and said: \"not quite: when I say beside I mean behind it. The red cube "
+      "goes behind the blue cube.\""));
+  EXPECT_EQ(Relation(beside), "behind") << beside.dump();
+  // At Confirm Poses: the executed result was on the wrong side; the new poses follow the feedback
+  // even though the approved task list says right_of.
+  const std::string tasks =
+      R"({"tasks": [{"action": "pick", "object": "red cube", "arm": "right", "description": "p"}, {"action": "place", "object": "red cube", "arm": "right", "relation": "right_of", "reference": "blue cube", "description": "q"}]})";
+  const auto poses = Answer(testing::GeneratePoses(
+      "Put the red cube beside the blue cube.", env, tasks,
+      "- After the previous execution the operator said: \"wrong side: the red cube is to the right of the blue cube; I "
+      "want it to the left of it, about 8 cm away.\""))["poses"];
+  ASSERT_EQ(poses.size(), 8u);
+  EXPECT_NEAR(poses[4][1].get<double>(), 0.1 + 0.08, 1e-9) << poses.dump();  // blue at y 0.1 (right frame)
 }
 
 TEST_F(ReferencePlannerTest, WithoutAPreferenceDifferentSeedsGiveDifferentReadings) {
@@ -323,6 +343,27 @@ TEST_F(ReferencePlannerTest, AnUnreadableInstructionGivesAFlaggedGuessNeverACras
   // No objects at all.
   const auto empty = Answer(testing::PlanTasks("Flibber the wug.", "Environment (oracle: ground truth):\n"));
   ExpectTaskList(empty, "no objects");
+}
+
+// Random word salads over the lexicon's words, with random feedback: always valid JSON.
+TEST_F(ReferencePlannerTest, WordSaladNeverBreaksTheAnswerFormat) {
+  const std::vector<std::string> words = {
+      "put", "the", "red", "blue", "green", "purple", "yellow", "cube", "block", "it", "on", "top", "of", "beside",
+      "next", "to", "left", "right", "arm", "then", "and", "before", "after", "hand", "over", "pick", "up", ",", ".",
+      ":", "stack", "near", "in", "front", "behind", "other", "that", "which", "is", "'s", "3", "cm", "mean", "by",
+      "can't", "reach", "dropped", "not", "within", "gear", "can", "beer", "first", "finally", "\xE2\x80\x99s"};
+  std::mt19937_64 rng(20261213);
+  const std::string env = Environment(DefaultLayout());
+  for (int trial = 0; trial < 150; ++trial) {
+    std::string instruction, feedback;
+    const int n = 1 + static_cast<int>(rng() % 16), m = static_cast<int>(rng() % 10);
+    for (int i = 0; i < n; ++i) instruction += words[rng() % words.size()] + " ";
+    for (int i = 0; i < m; ++i) feedback += words[rng() % words.size()] + " ";
+    const auto tasks = Answer(testing::PlanTasks(instruction, env, m ? feedback : "None"), trial);
+    ExpectTaskList(tasks, instruction);
+    ExpectPoseList(Answer(testing::GeneratePoses(instruction, env, tasks.dump(), m ? feedback : "None"), trial), instruction);
+    ExpectPoseList(Answer(testing::PromptOnly(instruction, env), trial), instruction);
+  }
 }
 
 TEST_F(ReferencePlannerTest, FeedbackAboutReachForcesAHandover) {
