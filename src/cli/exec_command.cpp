@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "session.hpp"
 #include "kecra/core/error.hpp"
 #include "kecra/motion/executor.hpp"
 #include "kecra/render/image_io.hpp"
@@ -19,31 +20,6 @@ namespace kecra::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A scenario given as a path, or as a name under scenarios/ ("handover").
-fs::path ResolveScenario(const std::string& argument) {
-  if (fs::exists(argument)) return argument;
-  const fs::path named = scenario::ScenarioPath(argument);
-  if (fs::exists(named)) return named;
-  throw InputError("scenario '" + argument + "' not found (neither a file nor " + named.string() + ")");
-}
-
-// Scenario slips as executor events (the scenario counts poses from 1, the executor from 0).
-std::vector<motion::SlipEvent> SlipsOf(const scenario::Scenario& s, const sim::SceneModel& scene) {
-  std::vector<motion::SlipEvent> slips;
-  for (const scenario::Perturbation& p : s.perturbations) {
-    motion::SlipEvent slip;
-    slip.object = *scene.FindObject(p.object);
-    slip.mode = p.mode == scenario::SlipMode::kLoosen ? motion::SlipEvent::Mode::kLoosen : motion::SlipEvent::Mode::kDisplace;
-    if (p.during_pose) slip.during_pose = *p.during_pose - 1;
-    slip.at_time = p.at_time;
-    slip.opening = p.opening;
-    slip.duration = p.duration;
-    slip.offset = p.offset;
-    slips.push_back(slip);
-  }
-  return slips;
-}
 
 // Writes rendered frames to a video file, or to numbered PNGs beside it when no codec opens.
 class Recorder {
