@@ -1,0 +1,109 @@
+// The benchmark's scripted operator: a seeded stand-in for the person at the two checkpoints. It
+// knows the scenario's goal and its hidden preferences (what "beside", "next to" and "in front of"
+// mean to it, how close "next to" is), and it sees only what a person would: the proposed task
+// list, the table (the physics state) and the execution events. It never sees prompts or a
+// model's raw text. World frame: x forward (away from the arms), y left, z up; metres.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "kecra/agent/operator.hpp"
+#include "kecra/agent/tasks.hpp"
+#include "kecra/scenario/scenario.hpp"
+#include "kecra/sim/scene.hpp"
+
+namespace kecra::operators {
+
+// What is wrong with a proposed task list (closed set).
+enum class TaskProblemKind {
+  kEmptyPlan,        // no tasks at all
+  kUnknownObject,    // a task names an object that is not on the table
+  kUnreachable,      // an arm picks (or moves) an object on the other arm's side
+  kMissingHandover,  // an arm places an object where only the other arm reaches
+  kNotHeld,          // a place or handover of an object that arm does not hold
+  kPreference,       // an ambiguous word resolved against this operator's preference
+  kWrongRelation,    // an explicit relation got wrong (left for right, on top for beside)
+  kWrongReference,   // the right object placed relative to the wrong reference
+  kWrongObject,      // another object moved instead of the goal's
+  kMissingStep,      // a step of the instruction is not in the plan
+};
+// "empty plan", "unknown object", "unreachable", ... for records.
+const char* TaskProblemKindName(TaskProblemKind kind);
+
+// One problem found in a task list, with what the correction needs to say.
+struct TaskProblem {
+  TaskProblemKind kind = TaskProblemKind::kEmptyPlan;
+  int task = -1;           // 0-based index of the offending task (-1: the plan as a whole)
+  std::string object;      // display name of the object concerned
+  std::string arm;         // "left" or "right": the arm the task used
+  std::string reference;   // the reference the goal wants
+  std::string got;         // what the plan has instead (a relation, a reference or an object)
+  scenario::PredicateKind want = scenario::PredicateKind::kOnTop;  // the relation the goal wants
+  std::string word;        // kPreference: the ambiguous word of the instruction, e.g. "beside"
+};
+
+// What is wrong with the executed result (closed set).
+enum class PoseProblemKind { kNoWorld, kDropped, kOffTable, kMissedOnTop, kWrongSide, kTooClose, kTooFar, kOffLine, kTipped, kNotOnTable, kMissedPoint };
+// "dropped", "missed on top", ... for records.
+const char* PoseProblemKindName(PoseProblemKind kind);
+
+// One problem of the executed result, measured in the physics state.
+struct PoseProblem {
+  PoseProblemKind kind = PoseProblemKind::kNoWorld;
+  std::string object;      // display name
+  std::string reference;   // display name (may be empty)
+  double distance = 0.0;   // m: the miss, the shortfall or the excess
+  Vec3 offset = Vec3::Zero();  // world, m: where the object is relative to where it should be
+  std::string text;        // the sentence the operator says
+};
+
+// The scripted operator. Construct one per trial (the seed picks its words).
+class ScriptedOperator : public agent::Operator {
+ public:
+  // `scene` and `scenario` must outlive the operator. `seed` seeds the template choices
+  // (SeedFor(seed, "operator/" + scenario name)); the same seed gives the same words.
+  ScriptedOperator(const sim::SceneModel& scene, const scenario::Scenario& scenario, std::uint64_t seed);
+
+  // The table as the operator sees it at Confirm Tasks (object positions decide which arm reaches
+  // what); without one, the scenario's default layout is used. Not owned; may be null.
+  void SetWorld(const sim::SceneState* world) { world_ = world; }
+
+  // Checks a task list against the goal, the steps and the arms' reach; empty when it is right.
+  std::vector<TaskProblem> CheckTasks(const std::vector<agent::SubTask>& tasks, const std::string& instruction) const;
+  // Measures the goal's predicates in `world` and says what is wrong; empty when the goal holds.
+  std::vector<PoseProblem> CheckResult(const sim::SceneState& world, const motion::ExecutionReport* execution);
+
+  // Approves the task list, or corrects its first problem in words.
+  agent::OperatorAnswer ReviewTasks(const agent::TaskReview& review) override;
+  // Approves the executed result, or says what is wrong with numbers and directions.
+  agent::OperatorAnswer ReviewPoses(const agent::PoseReview& review) override;
+  // e.g. "scripted(seed 7, beside=left_of next_to=left_of@0.09 in_front_of=in_front_of)".
+  std::string Describe() const override;
+
+  // The problems behind the last ReviewTasks answer (for records and tests).
+  const std::vector<TaskProblem>& last_task_problems() const { return last_task_problems_; }
+  // The problems behind the last ReviewPoses answer.
+  const std::vector<PoseProblem>& last_pose_problems() const { return last_pose_problems_; }
+
+ private:
+  // The correction for one task problem, from a randomly chosen template.
+  std::string Say(const TaskProblem& problem);
+  // One of the templates, chosen by the seeded generator.
+  const std::string& Pick(const std::vector<std::string>& templates);
+  // World position (m) of an object as the operator sees it now.
+  Vec3 SeenPosition(int object) const;
+
+  const sim::SceneModel& scene_;
+  const scenario::Scenario& scenario_;
+  std::uint64_t seed_;
+  std::mt19937_64 rng_;
+  const sim::SceneState* world_ = nullptr;
+  std::vector<TaskProblem> last_task_problems_;
+  std::vector<PoseProblem> last_pose_problems_;
+};
+
+}  // namespace kecra::operators

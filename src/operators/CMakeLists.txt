@@ -1,0 +1,2 @@
+add_library(kecra_operators STATIC scripted_operator.cpp)
+target_link_libraries(kecra_operators PUBLIC kecra_agent kecra_scenario kecra_sim kecra_options)

@@ -1,0 +1,1 @@
+kecra_add_test(operators_test SOURCES scripted_operator_test.cpp LIBS kecra_operators LABELS operators)

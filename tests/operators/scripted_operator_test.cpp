@@ -1,0 +1,267 @@
+// The scripted operator: approves right plans for each category, corrects wrong ones by naming
+// the problem, is reproducible per seed and varies its words across seeds, and judges executed
+// results from the physics state with numbers.
+#include "kecra/operators/scripted_operator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <set>
+
+#include "kecra/scenario/table1.hpp"
+
+namespace kecra::operators {
+namespace {
+
+using agent::Action;
+using agent::SubTask;
+
+const sim::SceneModel& Scene() {
+  static const std::unique_ptr<sim::SceneModel> scene = sim::SceneModel::LoadDefault();
+  return *scene;
+}
+
+// A family of the repository's Table 1 suite by family name.
+const scenario::Scenario& Family(scenario::Category category, const std::string& family) {
+  static std::map<scenario::Category, std::vector<scenario::Scenario>> cache;
+  auto it = cache.find(category);
+  if (it == cache.end()) it = cache.emplace(category, scenario::LoadCategory(scenario::CategoryDir(category), Scene())).first;
+  for (const auto& s : it->second) {
+    if (s.family == family) return s;
+  }
+  throw std::runtime_error("no family " + family);
+}
+
+SubTask T(Action action, const std::string& object, const std::string& arm, const std::string& relation = "",
+          const std::string& reference = "") {
+  SubTask t;
+  t.action = action;
+  t.object = object;
+  t.arm = arm;
+  if (!relation.empty()) t.relation = relation;
+  if (!reference.empty()) t.reference = reference;
+  return t;
+}
+
+// A world in the scenario's default layout.
+struct World {
+  explicit World(const scenario::Scenario& s) : state(Scene()) {
+    state.ResetToReady();
+    scenario::ApplyLayout(scenario::DefaultLayout(s, Scene()), Scene(), state);
+  }
+  void Put(const std::string& object, const Vec3& position) {
+    state.SetObjectPose(*Scene().FindObject(object), position);
+    state.Forward();
+  }
+  Vec3 At(const std::string& object) { return state.ObjectPose(*Scene().FindObject(object)).position; }
+  sim::SceneState state;
+};
+
+agent::OperatorAnswer Review(ScriptedOperator& op, const scenario::Scenario& s, const std::vector<SubTask>& tasks, int variant = 0) {
+  agent::TaskReview review;
+  review.instruction = s.instructions[static_cast<std::size_t>(variant)];
+  review.tasks = tasks;
+  return op.ReviewTasks(review);
+}
+
+bool Has(const std::string& text, const std::string& fragment) { return text.find(fragment) != std::string::npos; }
+
+TEST(ScriptedOperatorTest, ApprovesACorrectPlanInEachCategory) {
+  {
+    const auto& s = Family(scenario::Category::kSingleArm, "red_on_blue");
+    World w(s);
+    ScriptedOperator op(Scene(), s, 1);
+    op.SetWorld(&w.state);
+    const auto a = Review(op, s, {T(Action::kPick, "red cube", "right"), T(Action::kPlace, "red cube", "right", "on_top", "blue cube")});
+    EXPECT_TRUE(a.approved) << a.correction;
+    EXPECT_TRUE(Review(op, s, {T(Action::kMove, "red cube", "right", "on_top", "blue cube")}).approved);
+  }
+  {
+    const auto& s = Family(scenario::Category::kCrossArm, "red_on_purple");
+    World w(s);
+    ScriptedOperator op(Scene(), s, 1);
+    op.SetWorld(&w.state);
+    const auto a = Review(op, s, {T(Action::kPick, "red cube", "right"), T(Action::kHandover, "red cube", "right"),
+                                  T(Action::kPlace, "red cube", "left", "on_top", "purple cube"), T(Action::kReady, "red cube", "left")});
+    EXPECT_TRUE(a.approved) << a.correction;
+  }
+  {
+    const auto& s = Family(scenario::Category::kLongHorizon, "green_on_blue_then_left_of_purple");
+    World w(s);
+    ScriptedOperator op(Scene(), s, 1);
+    op.SetWorld(&w.state);
+    const auto a = Review(op, s, {T(Action::kPick, "green cube", "left"), T(Action::kHandover, "green cube", "left"),
+                                  T(Action::kPlace, "green cube", "right", "on_top", "blue cube"),
+                                  T(Action::kPick, "green cube", "right"), T(Action::kHandover, "green cube", "right"),
+                                  T(Action::kPlace, "green cube", "left", "left_of", "purple cube")});
+    EXPECT_TRUE(a.approved) << a.correction;
+  }
+  {
+    const auto& s = Family(scenario::Category::kLongHorizon, "red_on_blue_then_green_on_red");
+    ScriptedOperator op(Scene(), s, 1);  // no world: the default layout decides the reach
+    const auto a = Review(op, s, {T(Action::kMove, "red cube", "right", "on_top", "blue cube"),
+                                  T(Action::kPick, "green cube", "left"), T(Action::kHandover, "green cube", "left"),
+                                  T(Action::kPlace, "green cube", "right", "on_top", "red cube")});
+    EXPECT_TRUE(a.approved) << a.correction;
+  }
+}
+
+TEST(ScriptedOperatorTest, CorrectsBesideAgainstItsPreference) {
+  const auto& s = Family(scenario::Category::kSingleArm, "red_beside_blue");  // beside = left_of
+  ASSERT_EQ(s.preferences.beside, scenario::PredicateKind::kLeftOf);
+  ScriptedOperator op(Scene(), s, 3);
+  int variant = 0;
+  while (!Has(s.instructions[static_cast<std::size_t>(variant)], "beside")) ++variant;
+  const auto wrong = Review(op, s, {T(Action::kMove, "red cube", "right", "right_of", "blue cube")}, variant);
+  ASSERT_FALSE(wrong.approved);
+  EXPECT_EQ(op.last_task_problems().front().kind, TaskProblemKind::kPreference);
+  EXPECT_TRUE(Has(wrong.correction, "\"beside\"")) << wrong.correction;
+  EXPECT_TRUE(Has(wrong.correction, "on its left")) << wrong.correction;
+  std::cout << "beside: " << wrong.correction << "\n";
+  EXPECT_TRUE(Review(op, s, {T(Action::kMove, "red cube", "right", "left_of", "blue cube")}, variant).approved);
+}
+
+TEST(ScriptedOperatorTest, CorrectsTheRightArmReachingAcross) {
+  const auto& s = Family(scenario::Category::kSingleArm, "green_on_purple");
+  World w(s);
+  ScriptedOperator op(Scene(), s, 5);
+  op.SetWorld(&w.state);
+  const auto a = Review(op, s, {T(Action::kPick, "green cube", "right"), T(Action::kPlace, "green cube", "right", "on_top", "purple cube")});
+  ASSERT_FALSE(a.approved);
+  EXPECT_EQ(op.last_task_problems().front().kind, TaskProblemKind::kUnreachable);
+  EXPECT_TRUE(Has(a.correction, "right arm")) << a.correction;
+  EXPECT_TRUE(Has(a.correction, "green cube")) << a.correction;
+  std::cout << "reach: " << a.correction << "\n";
+  // Reach follows the table as it is: with green moved to the right side, the right arm may take it.
+  w.Put("green_cube", Vec3(0.60, -0.30, w.At("green_cube").z()));
+  const auto b = Review(op, s, {T(Action::kPick, "green cube", "right"), T(Action::kPlace, "green cube", "right", "on_top", "purple cube")});
+  ASSERT_FALSE(b.approved);
+  EXPECT_EQ(op.last_task_problems().front().kind, TaskProblemKind::kMissingHandover) << b.correction;
+}
+
+TEST(ScriptedOperatorTest, CorrectsACrossArmPlanWithoutHandover) {
+  const auto& s = Family(scenario::Category::kCrossArm, "red_on_purple");
+  World w(s);
+  ScriptedOperator op(Scene(), s, 9);
+  op.SetWorld(&w.state);
+  const auto a = Review(op, s, {T(Action::kPick, "red cube", "right"), T(Action::kPlace, "red cube", "right", "on_top", "purple cube")});
+  ASSERT_FALSE(a.approved);
+  EXPECT_EQ(op.last_task_problems().front().kind, TaskProblemKind::kMissingHandover);
+  EXPECT_TRUE(Has(a.correction, "hand") || Has(a.correction, "pass")) << a.correction;
+  EXPECT_TRUE(Has(a.correction, "red cube")) << a.correction;
+}
+
+TEST(ScriptedOperatorTest, CorrectsALongHorizonPlanThatSkipsTheHandover) {
+  const auto& s = Family(scenario::Category::kLongHorizon, "green_on_blue_then_left_of_purple");
+  World w(s);
+  ScriptedOperator op(Scene(), s, 11);
+  op.SetWorld(&w.state);
+  const auto a = Review(op, s, {T(Action::kPick, "green cube", "left"), T(Action::kPlace, "green cube", "left", "on_top", "blue cube"),
+                                T(Action::kMove, "green cube", "right", "left_of", "purple cube")});
+  ASSERT_FALSE(a.approved);
+  const TaskProblem& p = op.last_task_problems().front();
+  EXPECT_EQ(p.kind, TaskProblemKind::kMissingHandover);
+  EXPECT_EQ(p.task, 1);
+  EXPECT_EQ(p.arm, "left");
+  std::cout << "long-horizon handover: " << a.correction << "\n";
+  EXPECT_TRUE(Has(a.correction, "green cube")) << a.correction;
+  EXPECT_TRUE(Has(a.correction, "hand") || Has(a.correction, "pass")) << a.correction;
+}
+
+TEST(ScriptedOperatorTest, CorrectsMissingStepsWrongObjectsAndReferences) {
+  const auto& s = Family(scenario::Category::kLongHorizon, "red_on_blue_then_green_on_red");
+  ScriptedOperator op(Scene(), s, 2);
+  const auto missing = Review(op, s, {T(Action::kMove, "red cube", "right", "on_top", "blue cube")});
+  ASSERT_FALSE(missing.approved);
+  EXPECT_EQ(op.last_task_problems().front().kind, TaskProblemKind::kMissingStep);
+  EXPECT_TRUE(Has(missing.correction, "green cube")) << missing.correction;
+
+  const auto& single = Family(scenario::Category::kSingleArm, "red_on_blue");
+  ScriptedOperator op2(Scene(), single, 2);
+  const auto object = Review(op2, single, {T(Action::kMove, "blue cube", "right", "on_top", "red cube")});
+  ASSERT_FALSE(object.approved);
+  const auto reference = Review(op2, single, {T(Action::kPick, "red cube", "right"), T(Action::kPlace, "red cube", "right", "left_of", "blue cube")});
+  ASSERT_FALSE(reference.approved);
+  EXPECT_EQ(op2.last_task_problems().front().kind, TaskProblemKind::kWrongRelation);
+  EXPECT_TRUE(Has(reference.correction, "on top of the blue cube")) << reference.correction;
+  const auto unknown = Review(op2, single, {T(Action::kMove, "yellow cube", "right", "on_top", "blue cube")});
+  ASSERT_FALSE(unknown.approved);
+  EXPECT_EQ(op2.last_task_problems().front().kind, TaskProblemKind::kUnknownObject);
+  EXPECT_TRUE(Has(unknown.correction, "yellow cube")) << unknown.correction;
+  const auto empty = Review(op2, single, {});
+  EXPECT_FALSE(empty.approved);
+  EXPECT_TRUE(Has(empty.correction, "red cube on top of the blue cube")) << empty.correction;
+}
+
+TEST(ScriptedOperatorTest, SameSeedSameWordsDifferentSeedsVary) {
+  const auto& s = Family(scenario::Category::kCrossArm, "red_on_purple");
+  const std::vector<SubTask> wrong = {T(Action::kMove, "red cube", "right", "on_top", "purple cube")};
+  auto words = [&](std::uint64_t seed) {
+    ScriptedOperator op(Scene(), s, seed);
+    std::vector<std::string> out;
+    for (int i = 0; i < 4; ++i) out.push_back(Review(op, s, wrong).correction);
+    return out;
+  };
+  EXPECT_EQ(words(7), words(7));
+  std::set<std::string> distinct;
+  for (std::uint64_t seed = 0; seed < 10; ++seed) distinct.insert(words(seed)[0]);
+  EXPECT_GE(distinct.size(), 2u) << "templates vary across seeds";
+  for (const auto& d : distinct) std::cout << "handover variant: " << d << "\n";
+  EXPECT_NE(ScriptedOperator(Scene(), s, 7).Describe().find("seed 7"), std::string::npos);
+}
+
+TEST(ScriptedOperatorTest, ReviewPosesApprovesAHeldGoalAndMeasuresAMiss) {
+  const auto& s = Family(scenario::Category::kSingleArm, "red_on_blue");
+  World w(s);
+  const Vec3 blue = w.At("blue_cube");
+  ScriptedOperator op(Scene(), s, 4);
+  agent::PoseReview review;
+  review.world = &w.state;
+  w.Put("red_cube", blue + Vec3(0, 0, 0.05));
+  EXPECT_TRUE(op.ReviewPoses(review).approved);
+  w.Put("red_cube", blue + Vec3(-0.03, 0, 0.05));  // 3 cm towards the arms
+  const auto miss = op.ReviewPoses(review);
+  ASSERT_FALSE(miss.approved);
+  EXPECT_TRUE(Has(miss.correction, "3.0 cm")) << miss.correction;
+  EXPECT_TRUE(Has(miss.correction, "towards the arms")) << miss.correction;
+  std::cout << "miss: " << miss.correction << "\n";
+  EXPECT_EQ(op.last_pose_problems().front().kind, PoseProblemKind::kMissedOnTop);
+  EXPECT_NEAR(op.last_pose_problems().front().distance, 0.03, 1e-3);
+  // Dropped during execution: the operator says so.
+  w.Put("red_cube", Vec3(0.45, -0.35, w.At("blue_cube").z()));
+  motion::ExecutionReport report;
+  report.dropped_objects = {*Scene().FindObject("red_cube")};
+  review.execution = &report;
+  const auto dropped = op.ReviewPoses(review);
+  ASSERT_FALSE(dropped.approved);
+  EXPECT_EQ(op.last_pose_problems().front().kind, PoseProblemKind::kDropped);
+  EXPECT_TRUE(Has(dropped.correction, "red cube")) << dropped.correction;
+  std::cout << "dropped: " << dropped.correction << "\n";
+}
+
+TEST(ScriptedOperatorTest, ReviewPosesSaysWrongSideAndDistanceForBeside) {
+  const auto& s = Family(scenario::Category::kSingleArm, "red_beside_blue");  // beside = left_of, 9 cm
+  World w(s);
+  const Vec3 blue = w.At("blue_cube");
+  ScriptedOperator op(Scene(), s, 4);
+  agent::PoseReview review;
+  review.world = &w.state;
+  w.Put("red_cube", blue + Vec3(0, 0.09, 0));
+  EXPECT_TRUE(op.ReviewPoses(review).approved) << op.ReviewPoses(review).correction;
+  w.Put("red_cube", blue + Vec3(0, -0.09, 0));
+  const auto side = op.ReviewPoses(review);
+  ASSERT_FALSE(side.approved);
+  EXPECT_EQ(op.last_pose_problems().front().kind, PoseProblemKind::kWrongSide);
+  EXPECT_TRUE(Has(side.correction, "left of")) << side.correction;
+  std::cout << "side: " << side.correction << "\n";
+  w.Put("red_cube", blue + Vec3(0, 0.25, 0));
+  const auto far = op.ReviewPoses(review);
+  ASSERT_FALSE(far.approved);
+  EXPECT_EQ(op.last_pose_problems().front().kind, PoseProblemKind::kTooFar);
+  EXPECT_TRUE(Has(far.correction, "25.0 cm")) << far.correction;
+  agent::PoseReview blind;
+  EXPECT_FALSE(op.ReviewPoses(blind).approved);
+}
+
+}  // namespace
+}  // namespace kecra::operators
