@@ -113,3 +113,37 @@ TEST(CliExecTest, UnknownScenarioExitsTwo) {
 
 }  // namespace
 }  // namespace kecra
+
+namespace kecra {
+namespace {
+
+TEST(CliChatTest, APersonAtTheTerminalRunsAnEpisode) {
+  const fs::path dir = TempDir();
+  const fs::path input = dir / "answers.txt";
+  { FILE* f = fopen(input.c_str(), "w"); fputs("put the red cube on the blue cube\napprove\napprove\n", f); fclose(f); }
+  const auto result = RunKecra("chat default --checkpoints " + (dir / "c.db").string() + " --images " +
+                                   (dir / "images").string() + " --thread t",
+                               input.string());
+  EXPECT_EQ(result.status, 0) << result.output;
+  EXPECT_NE(result.output.find("== Confirm Tasks (checkpoint 3"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("episode t: success after 4 steps"), std::string::npos) << result.output;
+  EXPECT_TRUE(fs::exists(dir / "images" / "t_confirm_poses_0.png"));
+  // Quitting keeps the thread; resuming it finishes the episode.
+  { FILE* f = fopen(input.c_str(), "w"); fputs("put the red cube on the blue cube\nquit\n", f); fclose(f); }
+  const auto quit = RunKecra("chat default --checkpoints " + (dir / "c.db").string() + " --thread q", input.string());
+  EXPECT_EQ(quit.status, 0) << quit.output;
+  EXPECT_NE(quit.output.find("can be resumed"), std::string::npos) << quit.output;
+  { FILE* f = fopen(input.c_str(), "w"); fputs("approve\napprove\n", f); fclose(f); }
+  const auto resumed = RunKecra("chat default --checkpoints " + (dir / "c.db").string() + " --resume q", input.string());
+  EXPECT_NE(resumed.output.find("episode q: success"), std::string::npos) << resumed.output;
+  fs::remove_all(dir);
+}
+
+TEST(CliChatTest, UnknownLlmBackendIsBadInput) {
+  const auto result = RunKecra("chat default --llm gpt5 --checkpoints /tmp/kecra_cli_unused.db --instruction x");
+  EXPECT_EQ(result.status, 2) << result.output;
+  EXPECT_NE(result.output.find("unknown --llm 'gpt5'"), std::string::npos) << result.output;
+}
+
+}  // namespace
+}  // namespace kecra

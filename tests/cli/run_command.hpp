@@ -14,9 +14,10 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-// Runs `kecra <arguments>` (arguments are passed to the shell as written).
-inline CommandResult RunKecra(const std::string& arguments) {
-  const std::string command = std::string(KECRA_BINARY) + " " + arguments + " 2>&1 </dev/null";
+// Runs `kecra <arguments>` (arguments are passed to the shell as written); `input_file` is its
+// standard input (default: nothing).
+inline CommandResult RunKecra(const std::string& arguments, const std::string& input_file = "/dev/null") {
+  const std::string command = std::string(KECRA_BINARY) + " " + arguments + " 2>&1 <" + input_file;
   CommandResult result;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return result;
