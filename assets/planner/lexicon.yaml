@@ -84,7 +84,7 @@ relations:
   - group: on top
     readings: [on_top]
     phrases: [on top of, on the top of, onto, on to, on, atop, upon, over, above, on top, over the top of,
-              stacked on, stacked onto, resting on, sitting on, up on, on the top face of]
+              stacked on, stacked onto, resting on, sitting on, on the top face of]
   - group: left
     readings: [left_of]
     phrases: [to the left of, left of, on the left of, on the left side of, to the left side of,

@@ -142,6 +142,16 @@ std::vector<Item> Scan(const Lexicon& lex, const Resolver& res, const std::vecto
       ++i;
       continue;
     }
+    // A relation phrase overlapped by a longer one starting inside it yields to that one
+    // ("ends up on the left side of": "on the left side of", not "up on").
+    bool yields = false;
+    for (std::size_t j = i + 1; item.type == Item::kRelation && j < i + best; ++j) {
+      for (const auto& g : lex.relations) yields = yields || MatchAt(t, j, g.phrases) > best;
+    }
+    if (yields) {
+      ++i;
+      continue;
+    }
     item.len = best;
     if (item.type == Item::kArm && i > 0 && (t[i - 1] == "to" || (i > 1 && t[i - 2] == "to"))) item.arm_is_target = true;
     items.push_back(item);

@@ -67,6 +67,9 @@ TEST(PlannerLanguageTest, ReadsFrontedDestinationsRelativeClausesAndBefore) {
   ASSERT_EQ(before.steps.size(), 2u);
   EXPECT_EQ(before.steps[0].object, "green cube");
   EXPECT_EQ(before.steps[1].object, "red cube");
+  const auto overlap = ParseInstruction(Lex(), "Could you move the red cube so that it sits atop on the left side of the blue cube?", Objects());
+  ASSERT_EQ(overlap.steps.size(), 1u);
+  EXPECT_EQ(overlap.steps[0].group, "left");
   const auto possessive = ParseInstruction(Lex(), "Move the red cube to the blue cube's left side.", Objects());
   ASSERT_EQ(possessive.steps.size(), 1u);
   EXPECT_EQ(possessive.steps[0].relation, "left_of");

@@ -1,6 +1,8 @@
 #include "kecra/planner/reference_planner.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -122,6 +124,14 @@ TEST_F(ReferencePlannerTest, EveryInstructionVariantGivesValidJson) {
     const json j = json::parse(tasks, nullptr, false);
     ASSERT_FALSE(j.is_discarded()) << where << ": " << text << " -> " << tasks;
     ExpectTaskList(j, where + ": " + text);
+    if (std::getenv("KECRA_PLANNER_DUMP")) {  // a one-line summary per variant, for people
+      std::string summary;
+      for (const auto& t : j["tasks"]) {
+        summary += t.value("action", "") + "(" + t.value("object", "") + "," + t.value("arm", "") +
+                   (t.contains("relation") ? "," + t.value("relation", "") + " " + t.value("reference", "") : "") + ") ";
+      }
+      std::printf("%s | %s | %s\n", where.c_str(), text.c_str(), summary.c_str());
+    }
     if (tasks.find("guess:") != std::string::npos) {
       ++guesses;
       ADD_FAILURE() << "flagged as a guess: " << where << ": " << text << " -> " << tasks;
