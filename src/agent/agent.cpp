@@ -70,7 +70,7 @@ std::vector<llm::ChatMessage> MessagesFrom(const json& array) {
 class KecraAgent::Nodes {
  public:
   Nodes(const AgentParts& parts, const AgentConfig& config, const PromptLibrary& prompts)
-      : parts_(parts), config_(config), prompts_(prompts), executor_(*parts.scene) {}
+      : parts_(parts), config_(config), prompts_(prompts), executor_(*parts.scene, config.executor) {}
 
   // The current environment description, from the rendered frame (or ground truth).
   std::string Perceive() {

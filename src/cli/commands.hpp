@@ -19,6 +19,7 @@ class Command {
 std::unique_ptr<Command> MakeRenderCommand();
 std::unique_ptr<Command> MakeExecCommand();
 std::unique_ptr<Command> MakeChatCommand();
+std::unique_ptr<Command> MakeTrialCommand();
 std::unique_ptr<Command> MakePerceiveCommand();
 std::unique_ptr<Command> MakeLlmCommand();
 

@@ -1,6 +1,9 @@
 #include "session.hpp"
 
+#include <fstream>
+
 #include "kecra/core/error.hpp"
+#include "kecra/core/paths.hpp"
 #include "kecra/llm/openai_client.hpp"
 #include "kecra/planner/reference_planner.hpp"
 
@@ -59,13 +62,18 @@ std::unique_ptr<llm::ChatModel> MakeBackend(const SessionOptions& o) {
 }  // namespace
 
 std::unique_ptr<Session> OpenSession(const SessionOptions& o) {
+  return OpenSession(o, scenario::LoadScenarioWithModel(ResolveScenario(o.scenario)), o.layout_seed);
+}
+
+std::unique_ptr<Session> OpenSession(const SessionOptions& o, scenario::LoadedScenario loaded, std::uint64_t layout_seed,
+                                     const motion::ExecutorOptions& executor) {
   auto session = std::make_unique<Session>();
   const agent::AgentMode mode = agent::ParseAgentMode(o.mode);
-  session->loaded = scenario::LoadScenarioWithModel(ResolveScenario(o.scenario));
+  session->loaded = std::move(loaded);
   const sim::SceneModel& scene = *session->loaded.model;
   const scenario::Scenario& s = session->loaded.scenario;
   session->world = std::make_unique<sim::SceneState>(scene);
-  const auto layout = scenario::SampleLayout(s, scene, o.layout_seed);
+  const auto layout = scenario::SampleLayout(s, scene, layout_seed);
   scenario::ApplyLayout(layout, scene, *session->world);
   session->world->StepFor(0.3);
   for (const auto& placement : layout) {
@@ -103,6 +111,12 @@ std::unique_ptr<Session> OpenSession(const SessionOptions& o) {
   config.oracle_perception = o.oracle;
   config.queries = session->objects;
   config.image_dir = o.images;
+  config.executor = executor;
+  const fs::path demonstrations = AssetPath("prompts/demonstrations.txt");
+  if (fs::exists(demonstrations)) {
+    std::ifstream file(demonstrations);
+    config.demonstrations.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+  }
   session->agent = std::make_unique<agent::KecraAgent>(std::move(parts), config, agent::PromptLibrary::LoadDefault());
   return session;
 }

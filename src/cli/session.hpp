@@ -50,7 +50,10 @@ struct Session {
   std::vector<std::string> objects;  // display names of the objects on the table
 };
 
-// Loads the scenario, places its layout (seeded), lets it settle, and builds the agent.
+// Loads options.scenario, places its layout (options.layout_seed), lets it settle, builds the agent.
 std::unique_ptr<Session> OpenSession(const SessionOptions& options);
+// The same for a scenario already loaded, with its layout seed and the executor's options.
+std::unique_ptr<Session> OpenSession(const SessionOptions& options, scenario::LoadedScenario loaded,
+                                     std::uint64_t layout_seed, const motion::ExecutorOptions& executor = {});
 
 }  // namespace kecra::cli

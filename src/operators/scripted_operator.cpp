@@ -482,6 +482,14 @@ std::vector<PoseProblem> ScriptedOperator::CheckResult(const sim::SceneState& wo
                                     "the {o} should be {rel} the {r}, but it's {opp} it.",
                                     "that's the other side: move the {o} {rel} the {r}."}),
                               values);
+        } else if (along < 0) {  // not there at all (e.g. a later step was not done yet)
+          problem.kind = PoseProblemKind::kMissedPoint;
+          problem.distance = problem.offset.norm();
+          values["away"] = Cm(problem.distance);
+          problem.text = Fill(Pick({"the {o} still has to go {rel} the {r}, about {want} cm away; it is {away} cm from there now.",
+                                    "not done yet: the {o} belongs {rel} the {r}, about {want} cm away ({away} cm from there now).",
+                                    "the {o} isn't where I asked: put it {rel} the {r}, about {want} cm away."}),
+                              values);
         } else if (along < p.min) {
           problem.kind = PoseProblemKind::kTooClose;
           problem.distance = p.min - along;

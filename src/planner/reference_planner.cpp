@@ -493,10 +493,16 @@ class Planner {
       }
       if (std::all_of(done.begin(), done.end(), [](bool d) { return d; })) done.assign(units.size(), false);
     }
+    // In a staged plan (skip_done), a move of an object that an earlier move of this list relocates
+    // cannot be written from the description: stop there and plan the rest after the next look.
+    // The one-shot prompt-only plan writes everything from the starting positions instead.
+    std::set<std::string> moved;
     for (std::size_t i = 0; i < units.size(); ++i) {
       current = i;
       const Unit& u = units[i];
       if (done[i]) continue;
+      if (skip_done && (moved.count(u.object) || (!u.reference.empty() && moved.count(u.reference)))) break;
+      if (u.kind == StepKind::kMove || u.handover) moved.insert(u.object);
       if (u.kind == StepKind::kReady || u.kind == StepKind::kRelease) {
         if (u.kind == StepKind::kReady || i == 0 || units[i - 1].kind != StepKind::kMove) ready(u.pick_arm, 0);
         continue;

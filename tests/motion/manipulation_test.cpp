@@ -85,8 +85,8 @@ INSTANTIATE_TEST_SUITE_P(Cases, PickPlaceTest,
                                            PickPlaceCase{ArmSide::kRight, "blue_cube", "red_cube"},
                                            PickPlaceCase{ArmSide::kLeft, "green_cube", "purple_cube"},
                                            PickPlaceCase{ArmSide::kLeft, "purple_cube", "green_cube"}),
-                         [](const ::testing::TestParamInfo<PickPlaceCase>& info) {
-                           return std::string(info.param.object) + "_onto_" + info.param.target;
+                         [](const ::testing::TestParamInfo<PickPlaceCase>& case_info) {
+                           return std::string(case_info.param.object) + "_onto_" + case_info.param.target;
                          });
 
 TEST_F(ManipulationTest, HandoverRightToLeftThenPlaceOnPurple) {

@@ -46,6 +46,7 @@ struct AgentConfig {
   std::vector<std::string> queries;  // object names perception looks for
   std::filesystem::path image_dir;   // where checkpoint images go (empty: none)
   std::string demonstrations;        // prompt-only: fixed demonstrations (text)
+  motion::ExecutorOptions executor;  // speeds, timeouts, and an on_frame hook (e.g. a video)
 };
 
 // The parts an agent works with; all must outlive it.
