@@ -130,11 +130,11 @@ TEST(CliChatTest, APersonAtTheTerminalRunsAnEpisode) {
   EXPECT_TRUE(fs::exists(dir / "images" / "t_confirm_poses_0.png"));
   // Quitting keeps the thread; resuming it finishes the episode.
   { FILE* f = fopen(input.c_str(), "w"); fputs("put the red cube on the blue cube\nquit\n", f); fclose(f); }
-  const auto quit = RunKecra("chat default --checkpoints " + (dir / "c.db").string() + " --thread q", input.string());
+  const auto quit = RunKecra("chat default --checkpoints " + (dir / "c.db").string() + " --images " + (dir / "images").string() + " --thread q", input.string());
   EXPECT_EQ(quit.status, 0) << quit.output;
   EXPECT_NE(quit.output.find("can be resumed"), std::string::npos) << quit.output;
   { FILE* f = fopen(input.c_str(), "w"); fputs("approve\napprove\n", f); fclose(f); }
-  const auto resumed = RunKecra("chat default --checkpoints " + (dir / "c.db").string() + " --resume q", input.string());
+  const auto resumed = RunKecra("chat default --checkpoints " + (dir / "c.db").string() + " --images " + (dir / "images").string() + " --resume q", input.string());
   EXPECT_NE(resumed.output.find("episode q: success"), std::string::npos) << resumed.output;
   fs::remove_all(dir);
 }
