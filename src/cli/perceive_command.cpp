@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "session.hpp"
 #include "kecra/cli/app.hpp"
 #include "kecra/core/error.hpp"
 #include "kecra/perception/description.hpp"
@@ -15,6 +16,7 @@
 #include "kecra/perception/pipeline.hpp"
 #include "kecra/render/image_io.hpp"
 #include "kecra/render/renderer.hpp"
+#include "kecra/scenario/scenario.hpp"
 #include "kecra/sim/scene.hpp"
 
 namespace kecra::cli {
@@ -25,11 +27,13 @@ class PerceiveCommand final : public Command {
   CLI::App* Register(CLI::App& app) override {
     CLI::App* cmd = app.add_subcommand(
         "perceive", "Render a layout, find the named objects and print the environment description");
-    cmd->add_option("scenario", scenario_, "Scenario file (not supported yet: use --seed and --place)");
-    cmd->add_option("--query,-q", query_, "Objects to find, comma separated")->capture_default_str();
-    cmd->add_option("--width", options_.width, "Image width, px")->capture_default_str();
-    cmd->add_option("--height", options_.height, "Image height, px")->capture_default_str();
-    cmd->add_option("--seed", seed_, "Seeded random layout of the four cubes (default: the scene's default layout)");
+    cmd->add_option("scenario", scenario_, "Scenario file or name (its layout, objects and camera size)");
+    query_option_ = cmd->add_option("--query,-q", query_, "Objects to find, comma separated (default: the four cubes, "
+                                                         "or the scenario's objects)");
+    size_options_[0] = cmd->add_option("--width", options_.width, "Image width, px")->capture_default_str();
+    size_options_[1] = cmd->add_option("--height", options_.height, "Image height, px")->capture_default_str();
+    cmd->add_option("--seed", seed_, "Layout seed: the scenario's seeded layout, or without a scenario a random "
+                                     "layout of the four cubes (default: the default layout)");
     cmd->add_option("--place", places_, "Put an object on the table: NAME=x,y (world m); repeatable");
     cmd->add_option("--overlay", overlay_, "Write an overlay image with masks, labels and scores (.png)");
     cmd->add_flag("--oracle", oracle_, "Describe the ground truth instead of perceiving (ablations)");
@@ -37,17 +41,32 @@ class PerceiveCommand final : public Command {
   }
 
   int Run() override {
+    std::unique_ptr<sim::SceneModel> scene;
+    std::unique_ptr<sim::SceneState> state_owner;
     if (!scenario_.empty()) {
-      throw InputError("kecra perceive: scenario files are not supported yet ('" + scenario_ +
-                       "'); use --seed N and --place NAME=x,y");
+      scenario::LoadedScenario loaded = scenario::LoadScenarioWithModel(ResolveScenario(scenario_));
+      scene = std::move(loaded.model);
+      state_owner = std::make_unique<sim::SceneState>(*scene);
+      const auto layout = scenario::SampleLayout(loaded.scenario, *scene, seed_ >= 0 ? static_cast<std::uint64_t>(seed_) : 0);
+      scenario::ApplyLayout(layout, *scene, *state_owner);
+      if (!size_options_[0]->count()) options_.width = loaded.scenario.width;
+      if (!size_options_[1]->count()) options_.height = loaded.scenario.height;
+      if (!query_option_->count()) {
+        query_.clear();
+        for (const auto& placement : layout) {
+          query_ += (query_.empty() ? "" : ", ") + scene->objects()[*scene->FindObject(placement.object)].display_name;
+        }
+      }
+    } else {
+      scene = sim::SceneModel::LoadDefault();
+      state_owner = std::make_unique<sim::SceneState>(*scene);
+      if (seed_ >= 0) {
+        perception::ApplyPlacements(*state_owner, perception::RandomCubeLayout(*scene, static_cast<std::uint64_t>(seed_)));
+      }
     }
+    sim::SceneState& state = *state_owner;
     options_.Validate();
     const std::vector<std::string> queries = perception::ParseQueryList(query_);
-    auto scene = sim::SceneModel::LoadDefault();
-    sim::SceneState state(*scene);
-    if (seed_ >= 0) {
-      perception::ApplyPlacements(state, perception::RandomCubeLayout(*scene, static_cast<std::uint64_t>(seed_)));
-    }
     std::vector<perception::Placement> extra;
     for (const std::string& text : places_) extra.push_back(perception::ParsePlacement(*scene, text));
     perception::ApplyPlacements(state, extra);
@@ -80,6 +99,8 @@ class PerceiveCommand final : public Command {
 
  private:
   std::string scenario_, overlay_;
+  CLI::Option* query_option_ = nullptr;
+  CLI::Option* size_options_[2] = {nullptr, nullptr};
   std::string query_ = "red cube, blue cube, green cube, purple cube";
   std::vector<std::string> places_;
   long long seed_ = -1;

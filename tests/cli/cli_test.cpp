@@ -147,3 +147,22 @@ TEST(CliChatTest, UnknownLlmBackendIsBadInput) {
 
 }  // namespace
 }  // namespace kecra
+
+namespace kecra {
+namespace {
+
+TEST(CliPerceiveTest, PerceivesAScenariosLayoutWithItsObjects) {
+  const fs::path dir = TempDir();
+  const auto result = RunKecra("perceive distractors --overlay " + (dir / "overlay.png").string());
+  EXPECT_EQ(result.status, 0) << result.output;
+  EXPECT_NE(result.output.find("Environment (perception: rendered RGB-D):"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("- The beer can is"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("precision 1.000, recall 1.000"), std::string::npos) << result.output;
+  EXPECT_TRUE(fs::exists(dir / "overlay.png"));
+  const auto unknown = RunKecra("perceive no_such_scenario");
+  EXPECT_EQ(unknown.status, 2) << unknown.output;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace kecra
