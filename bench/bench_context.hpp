@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "kecra/core/build_info.hpp"
+#include "kecra/sim/scene.hpp"
 
 namespace kecra::bench {
 
@@ -49,6 +50,18 @@ inline double Median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   const std::size_t n = values.size();
   return n == 0 ? 0.0 : (n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]));
+}
+
+// Steps per second of a bare mj_step loop on the scene's model from its ready keyframe (no
+// controller, no checks): the reference the harness's own stepping is compared with.
+inline double BareStepsPerSecond(const sim::SceneModel& scene, int steps = 5000) {
+  mjData* d = mj_makeData(scene.mj());
+  mj_resetDataKeyframe(scene.mj(), d, scene.ready_key());
+  const double seconds = Seconds([&] {
+    for (int i = 0; i < steps; ++i) mj_step(scene.mj(), d);
+  });
+  mj_deleteData(d);
+  return steps / seconds;
 }
 
 }  // namespace kecra::bench

@@ -35,17 +35,6 @@ Figures Measure(const sim::SceneModel& scene, bool handover) {
           1.0 - report.step_wall_seconds / report.wall_seconds};
 }
 
-double BareStepsPerSecond(const sim::SceneModel& scene) {
-  mjData* d = mj_makeData(scene.mj());
-  mj_resetDataKeyframe(scene.mj(), d, scene.ready_key());
-  const int steps = 5000;
-  const double seconds = Seconds([&] {
-    for (int i = 0; i < steps; ++i) mj_step(scene.mj(), d);
-  });
-  mj_deleteData(d);
-  return steps / seconds;
-}
-
 }  // namespace
 }  // namespace kecra::bench
 

@@ -21,17 +21,6 @@ double HarnessStepsPerSecond(const sim::SceneModel& scene) {
   return kSteps / Seconds([&] { state.Step(kSteps); });
 }
 
-double BareStepsPerSecond(const sim::SceneModel& scene) {
-  const mjModel* m = scene.mj();
-  mjData* d = mj_makeData(m);
-  mj_resetDataKeyframe(m, d, scene.ready_key());
-  const double seconds = Seconds([&] {
-    for (int i = 0; i < kSteps; ++i) mj_step(m, d);
-  });
-  mj_deleteData(d);
-  return kSteps / seconds;
-}
-
 // Steps per second that MuJoCo's own mujoco-testspeed reports on the file, or 0 if unavailable.
 double TestspeedStepsPerSecond(const std::string& path) {
   const std::string command = "mujoco-testspeed " + path + " " + std::to_string(kSteps) + " 2>/dev/null";
