@@ -20,7 +20,7 @@ packages=(
   libmujoco-dev libqhull-dev libmujoco-samples
   libeigen3-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
-  libosmesa6-dev libegl-dev
+  libosmesa6-dev libegl-dev libegl-mesa0
   libcurl4-openssl-dev nlohmann-json3-dev libyaml-cpp-dev libsqlite3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libfmt-dev libspdlog-dev libcli11-dev libcpp-httplib-dev
