@@ -1,6 +1,7 @@
 #include "kecra/agent/agent.hpp"
 
-#include <chrono>
+#include <algorithm>
+#include <cctype>
 #include <sstream>
 
 #include "kecra/core/error.hpp"
@@ -73,12 +74,14 @@ class KecraAgent::Nodes {
       : parts_(parts), config_(config), prompts_(prompts), executor_(*parts.scene, config.executor) {}
 
   // The current environment description, from the rendered frame (or ground truth).
-  std::string Perceive() {
-    const perception::PerceptionResult result =
-        config_.oracle_perception ? perception::PerceiveOracle(*parts_.world, config_.queries)
-                                  : parts_.perceiver->Perceive(parts_.renderer->Render(*parts_.world, render::Channels{true, true, false}),
-                                                               config_.queries);
-    return perception::DescribeEnvironment(*parts_.scene, result);
+  std::string Perceive() { return perception::DescribeEnvironment(*parts_.scene, See()); }
+
+  // What perception (or the oracle) finds of the queried objects now.
+  perception::PerceptionResult See() {
+    return config_.oracle_perception
+               ? perception::PerceiveOracle(*parts_.world, config_.queries)
+               : parts_.perceiver->Perceive(parts_.renderer->Render(*parts_.world, render::Channels{true, true, false}),
+                                            config_.queries);
   }
 
   // Renders the scene to the image folder for a checkpoint; returns the path (empty if none).
@@ -320,7 +323,6 @@ class KecraAgent::Nodes {
   }
 
   NodeResult PromptOnly(json& state, const json*) {
-    state["environment"] = Perceive();
     const std::vector<llm::ChatMessage> messages = {
         {llm::Role::kSystem, prompts_.Template("prompt_only.system")},
         {llm::Role::kUser, prompts_.Render("prompt_only.user", {{"demonstrations", config_.demonstrations.empty() ? "None." : config_.demonstrations},
@@ -396,8 +398,51 @@ KecraAgent::KecraAgent(AgentParts parts, AgentConfig config, PromptLibrary promp
 
 KecraAgent::~KecraAgent() = default;
 
+namespace {
+
+// Lower-case words of a text.
+std::vector<std::string> Words(const std::string& text) {
+  std::vector<std::string> words(1);
+  for (unsigned char c : text) {
+    if (std::isalnum(c)) words.back() += static_cast<char>(std::tolower(c));
+    else if (!words.back().empty()) words.emplace_back();
+  }
+  if (words.back().empty()) words.pop_back();
+  return words;
+}
+
+// True when the instruction names the object: every word of its name but the last (its colour,
+// "beer") appears, or the whole name when it is one word ("gear").
+bool Names(const std::vector<std::string>& instruction, const std::string& object) {
+  std::vector<std::string> name = Words(object);
+  if (name.size() > 1) name.pop_back();
+  for (const std::string& word : name) {
+    if (std::find(instruction.begin(), instruction.end(), word) == instruction.end()) return false;
+  }
+  return !name.empty();
+}
+
+}  // namespace
+
 graph::RunOutcome KecraAgent::Start(const std::string& thread_id, const std::string& instruction) {
-  json state = {{"mode", AgentModeName(config_.mode)}, {"instruction", instruction}, {"environment", ""},
+  if (instruction.find_first_not_of(" \t\r\n") == std::string::npos) {
+    throw InputError("the instruction is empty; say what the arms should do, e.g. \"put the red cube on the blue cube\"");
+  }
+  // The instruction must name something the camera sees; nothing is run or stored otherwise.
+  const perception::PerceptionResult seen = nodes_->See();
+  const std::vector<std::string> words = Words(instruction);
+  std::string in_view;
+  bool named = false;
+  for (const auto& object : seen.objects) {
+    in_view += (in_view.empty() ? "" : ", ") + object.name;
+    named = named || Names(words, object.name);
+  }
+  if (!named) {
+    throw InputError("the instruction \"" + instruction + "\" names no object in view (in view: " +
+                     (in_view.empty() ? std::string("nothing") : in_view) + ")");
+  }
+  json state = {{"mode", AgentModeName(config_.mode)}, {"instruction", instruction},
+                {"environment", perception::DescribeEnvironment(*parts_.scene, seen)},
                 {"tasks", json::array()}, {"poses", json::array()}, {"task_feedback", json::array()},
                 {"pose_feedback", json::array()}, {"task_examples", json::array()}, {"pose_examples", json::array()},
                 {"steps", 0}, {"fixes", 0}, {"fixes_this_round", 0}, {"task_reasks", 0}, {"task_round", 0},
@@ -503,15 +548,6 @@ EpisodeResult KecraAgent::Drive(graph::RunOutcome outcome, Operator& op, std::in
 }
 
 EpisodeResult KecraAgent::RunEpisode(const std::string& thread_id, const std::string& instruction, Operator& op) {
-  std::string trimmed = instruction;
-  trimmed.erase(0, trimmed.find_first_not_of(" \t\n"));
-  if (trimmed.empty()) {
-    EpisodeResult result;
-    result.thread_id = thread_id;
-    result.status = EpisodeStatus::kInvalidOutput;
-    result.detail = "the instruction is empty; say what the arms should do";
-    return result;
-  }
   return Drive(Start(thread_id, instruction), op);
 }
 

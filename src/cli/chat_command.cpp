@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "kecra/core/error.hpp"
 #include "kecra/agent/terminal_operator.hpp"
 #include "session.hpp"
 
@@ -34,12 +35,20 @@ class ChatCommand final : public Command {
       if (!resume_.empty()) {
         result = session->agent->ResumeThread(resume_, op);
       } else {
-        if (instruction_.empty()) {
-          std::cout << "instruction> " << std::flush;
-          if (!std::getline(std::cin, instruction_)) throw agent::OperatorQuit("no instruction given");
-        }
         if (thread_.empty()) thread_ = "chat-" + std::to_string(std::time(nullptr));
-        result = session->agent->RunEpisode(thread_, instruction_, op);
+        for (;;) {  // ask again until the instruction names something on the table
+          if (instruction_.empty()) {
+            std::cout << "instruction> " << std::flush;
+            if (!std::getline(std::cin, instruction_)) throw agent::OperatorQuit("no instruction given");
+          }
+          try {
+            result = session->agent->RunEpisode(thread_, instruction_, op);
+            break;
+          } catch (const InputError& e) {
+            std::cout << "note: " << e.what() << "\n";
+            instruction_.clear();
+          }
+        }
       }
     } catch (const agent::OperatorQuit& quit) {
       std::cout << "\n" << quit.what() << " (kecra chat --resume THREAD --checkpoints " << options_.checkpoints << ")\n";

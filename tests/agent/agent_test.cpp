@@ -171,10 +171,20 @@ TEST_F(AgentTest, EmptyInstructionAndUnknownCheckpointAreClearErrors) {
   ScriptedChatModel chat({});
   auto agent = MakeAgent(chat);
   ScriptedAnswers op({});
-  const EpisodeResult empty = agent->RunEpisode("t8", "   ", op);
-  EXPECT_EQ(empty.status, EpisodeStatus::kInvalidOutput);
-  EXPECT_NE(empty.detail.find("instruction is empty"), std::string::npos);
+  try {
+    agent->RunEpisode("t8", "   ", op);
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("instruction is empty"), std::string::npos);
+  }
+  try {
+    agent->RunEpisode("t8", "put the yellow ball into the box", op);
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("names no object in view (in view: red cube, blue cube"), std::string::npos) << e.what();
+  }
   EXPECT_TRUE(chat.requests.empty());
+  EXPECT_FALSE(checkpoints_->HasThread("t8"));  // nothing was stored
   try {
     agent->RewindTo(987654, op);
     FAIL() << "no exception";

@@ -68,8 +68,8 @@ class KecraAgent {
   KecraAgent(AgentParts parts, AgentConfig config, PromptLibrary prompts);
   ~KecraAgent();
 
-  // Runs a whole episode on a new thread, asking `op` at each checkpoint. Bad input (an empty
-  // instruction, one that names no object in view) ends the episode with a clear detail.
+  // Runs a whole episode on a new thread, asking `op` at each checkpoint. Throws InputError,
+  // before anything runs or is stored, for an empty instruction or one that names no object in view.
   EpisodeResult RunEpisode(const std::string& thread_id, const std::string& instruction, Operator& op);
   // Rewind: resumes from an earlier checkpoint (a new branch; the world is restored), asking `op`
   // if that checkpoint waits for an answer, and runs to the end.
@@ -77,7 +77,8 @@ class KecraAgent {
   // Resumes a thread after the process died, from its last checkpoint.
   EpisodeResult ResumeThread(const std::string& thread_id, Operator& op);
 
-  // Step-wise use (the terminal): start, then answer interrupts one at a time.
+  // Step-wise use: start (perceives first; throws InputError like RunEpisode), then answer
+  // interrupts one at a time.
   graph::RunOutcome Start(const std::string& thread_id, const std::string& instruction);
   graph::RunOutcome Answer(const std::string& thread_id, const OperatorAnswer& answer);
   graph::RunOutcome Rewind(std::int64_t checkpoint_id, const std::optional<OperatorAnswer>& answer);
