@@ -15,6 +15,15 @@ using Vector6 = Eigen::Matrix<double, 6, 1>;
 // The shoulder offset along the base's z axis (the DH d1 of the UR5e), m.
 constexpr double kShoulderHeight = 0.1625;
 
+// World pose of a site from MuJoCo's kinematics (site_xpos, row-major site_xmat).
+Transform SiteInWorld(const mjData* d, int site) {
+  const mjtNum* p = d->site_xpos + 3 * site;
+  const mjtNum* r = d->site_xmat + 9 * site;
+  Eigen::Matrix3d rotation;
+  rotation << r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8];
+  return MakeTransform(Vec3(p[0], p[1], p[2]), rotation);
+}
+
 }  // namespace
 
 const char* IkStatusName(IkStatus status) {
@@ -46,11 +55,7 @@ Transform ArmIk::Forward(sim::ArmSide arm, const JointVector& q) const {
   const sim::ArmInfo& info = scene_.arm(arm);
   for (int i = 0; i < sim::kArmJoints; ++i) scratch_->qpos[info.qpos_adr[i]] = q[i];
   mj_kinematics(m, scratch_);
-  const mjtNum* p = scratch_->site_xpos + 3 * info.tcp_site;
-  const mjtNum* r = scratch_->site_xmat + 9 * info.tcp_site;
-  Eigen::Matrix3d rotation;
-  rotation << r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8];
-  return info.world_from_base.inverse() * MakeTransform(Vec3(p[0], p[1], p[2]), rotation);
+  return info.world_from_base.inverse() * SiteInWorld(scratch_, info.tcp_site);
 }
 
 double ArmIk::DistanceFromShoulder(sim::ArmSide, const Vec3& point_in_base) const {
@@ -77,13 +82,10 @@ IkResult ArmIk::Iterate(sim::ArmSide arm, const Transform& target, JointVector q
   for (int it = 0; it <= iterations; ++it) {
     for (int i = 0; i < sim::kArmJoints; ++i) scratch_->qpos[info.qpos_adr[i]] = q[i];
     mj_kinematics(m, scratch_);
-    const mjtNum* p = scratch_->site_xpos + 3 * info.tcp_site;
-    const mjtNum* r = scratch_->site_xmat + 9 * info.tcp_site;
-    Eigen::Matrix3d rotation;
-    rotation << r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8];
+    const Transform tcp = SiteInWorld(scratch_, info.tcp_site);
     Vector6 error;
-    error.head<3>() = world_target.translation() - Vec3(p[0], p[1], p[2]);
-    const Eigen::AngleAxisd rotation_error(world_target.linear() * rotation.transpose());
+    error.head<3>() = world_target.translation() - tcp.translation();
+    const Eigen::AngleAxisd rotation_error(world_target.linear() * tcp.linear().transpose());
     error.tail<3>() = rotation_error.angle() * rotation_error.axis();
     result.q = q;
     result.iterations = it;
