@@ -126,11 +126,12 @@ PredicateResult Directional(const sim::SceneModel& scene, const sim::SceneState&
   const auto [forward, left] = FrameAxes(scene, state, frame);
   Vec3 u, v;
   const char* word = "";
+  const char* opposite = "";
   switch (direction) {
-    case PredicateKind::kLeftOf: u = left; v = forward; word = "left of"; break;
-    case PredicateKind::kRightOf: u = -left; v = forward; word = "right of"; break;
-    case PredicateKind::kInFrontOf: u = forward; v = left; word = "in front of"; break;
-    case PredicateKind::kBehind: u = -forward; v = left; word = "behind"; break;
+    case PredicateKind::kLeftOf: u = left; v = forward; word = "left of"; opposite = "right of"; break;
+    case PredicateKind::kRightOf: u = -left; v = forward; word = "right of"; opposite = "left of"; break;
+    case PredicateKind::kInFrontOf: u = forward; v = left; word = "in front of"; opposite = "behind"; break;
+    case PredicateKind::kBehind: u = -forward; v = left; word = "behind"; opposite = "in front of"; break;
     default:
       throw InputError(std::string("Directional() got the non-directional predicate ") + PredicateKindName(direction));
   }
@@ -141,8 +142,12 @@ PredicateResult Directional(const sim::SceneModel& scene, const sim::SceneState&
   const double across = std::abs(d.dot(v));
   PredicateResult r;
   r.holds = along >= min && along <= max && across <= lateral_tolerance;
-  r.reason = subject.name + " is " + Cm(along) + " cm " + word + " " + reference.name + " in the " + FrameName(frame) +
-             " frame, wanted " + Cm(min) + " to " + (std::isinf(max) ? std::string("any") : Cm(max)) + " cm; " +
+  // On the wrong side the distance is said the way round it is: "8.0 cm right of (not left of)".
+  const std::string where = along >= 0 ? Cm(along) + " cm " + word
+                                       : Cm(-along) + " cm " + opposite + " (not " + word + ")";
+  r.reason = subject.name + " is " + where + " " + reference.name + " in the " + FrameName(frame) +
+             " frame, wanted " + Cm(min) + " to " + (std::isinf(max) ? std::string("any") : Cm(max)) + " cm " + word +
+             "; " +
              Cm(across) + " cm off to the side, lateral tolerance " + Cm(lateral_tolerance) + " cm";
   return r;
 }

@@ -87,7 +87,7 @@ TEST_F(PredicatesTest, LeftOfInTheWorldFrameDistanceAndLateralBoundaries) {
   EXPECT_TRUE(Offset(p, Vec3(0, 0.04 + kEps, 0)).holds);
   PredicateResult r = Offset(p, Vec3(0, 0.038, 0));
   EXPECT_FALSE(r.holds);
-  ExpectReason(r, {"green cube is 3.8 cm left of purple cube in the world frame, wanted 4.0 to 15.0 cm"});
+  ExpectReason(r, {"green cube is 3.8 cm left of purple cube in the world frame, wanted 4.0 to 15.0 cm left of"});
   EXPECT_TRUE(Offset(p, Vec3(0, 0.15 - kEps, 0)).holds);
   EXPECT_FALSE(Offset(p, Vec3(0, 0.15 + kEps, 0)).holds);
   EXPECT_TRUE(Offset(p, Vec3(0.05 - kEps, 0.08, 0)).holds);
@@ -97,7 +97,7 @@ TEST_F(PredicatesTest, LeftOfInTheWorldFrameDistanceAndLateralBoundaries) {
   // The opposite side is negative distance.
   r = Offset(p, Vec3(0, -0.08, 0));
   EXPECT_FALSE(r.holds);
-  ExpectReason(r, {"-8.0 cm left of"});
+  ExpectReason(r, {"8.0 cm right of (not left of)"});
 }
 
 TEST_F(PredicatesTest, OtherWorldDirections) {
@@ -115,7 +115,7 @@ TEST_F(PredicatesTest, OtherWorldDirections) {
   EXPECT_FALSE(Offset(behind, Vec3(-0.04 + kEps, 0, 0)).holds);
   const PredicateResult r = Offset(behind, Vec3(0.08, 0, 0));
   EXPECT_FALSE(r.holds);
-  ExpectReason(r, {"-8.0 cm behind purple cube in the world frame"});
+  ExpectReason(r, {"8.0 cm in front of (not behind) purple cube in the world frame"});
 }
 
 TEST_F(PredicatesTest, CameraFrameIsMirroredBecauseTheCameraFacesTheArms) {
@@ -125,7 +125,7 @@ TEST_F(PredicatesTest, CameraFrameIsMirroredBecauseTheCameraFacesTheArms) {
   EXPECT_FALSE(Offset(left, Vec3(0, -0.04 + kEps, 0)).holds);
   PredicateResult r = Offset(left, Vec3(0, 0.08, 0));  // world left is camera right
   EXPECT_FALSE(r.holds);
-  ExpectReason(r, {"-8.0 cm left of purple cube in the camera frame"});
+  ExpectReason(r, {"8.0 cm right of (not left of) purple cube in the camera frame"});
   EXPECT_TRUE(Offset(left, Vec3(0.05 - kEps, -0.08, 0)).holds);
   EXPECT_FALSE(Offset(left, Vec3(0.05 + kEps, -0.08, 0)).holds);
   const Predicate right = Directed(PredicateKind::kRightOf, Frame::kCamera, 0.04, 0.15, 0.05);
