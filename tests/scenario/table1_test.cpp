@@ -11,18 +11,17 @@
 #include <string>
 
 #include "kecra/core/error.hpp"
+#include "load_errors.hpp"
 
 namespace kecra::scenario {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::Data;
+using testing::ErrorOf;
+using testing::ExpectError;
+using testing::Scene;
 
-const sim::SceneModel& Scene() {
-  static const std::unique_ptr<sim::SceneModel> scene = sim::SceneModel::LoadDefault();
-  return *scene;
-}
-
-fs::path Data(const std::string& name) { return fs::path(KECRA_SCENARIO_TEST_DATA) / name; }
 
 const std::vector<Scenario>& Families(Category category) {
   static std::map<Category, std::vector<Scenario>> cache;
@@ -120,26 +119,6 @@ TEST(Table1Test, PreferencesParseAndReadTheAmbiguousWords) {
   EXPECT_EQ(it->preferences.Meaning("behind"), PredicateKind::kBehind);
   EXPECT_FALSE(it->preferences.Meaning("over"));
   EXPECT_NE(it->preferences.Describe().find("next_to=right_of"), std::string::npos);
-}
-
-std::string ErrorOf(const std::string& name) {
-  try {
-    LoadScenario(Data(name), Scene());
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-void ExpectError(const std::string& file, int line, const std::vector<std::string>& fragments) {
-  const std::string message = ErrorOf(file);
-  ASSERT_FALSE(message.empty()) << file << " loaded without an error";
-  EXPECT_NE(message.find(Data(file).string() + ":" + std::to_string(line) + ":"), std::string::npos)
-      << "wanted line " << line << " in: " << message;
-  for (const std::string& fragment : fragments) {
-    EXPECT_NE(message.find(fragment), std::string::npos) << "wanted '" << fragment << "' in: " << message;
-  }
-  EXPECT_NE(message.find("expected"), std::string::npos) << message;
 }
 
 TEST(Table1BadInputTest, WrongVariantCount) {
