@@ -172,11 +172,21 @@ class Planner {
     return Guess(parse);
   }
 
-  // Resolves the relation of a move step (feedback, preferences, examples, seeded choice).
-  void Resolve(Step& s, std::size_t index) const {
+  // Whether a relation correction for `object` applies to its move relative to `reference`: a
+  // correction that names a reference applies to the move with that reference only (an object
+  // moved twice keeps its other move), or to the object's only move (whose reference it changes).
+  bool CorrectionApplies(const std::string& object, const std::string& reference, int moves_of_object) const {
+    if (!ctx_.now.relation_for.count(object)) return false;
+    const auto r = ctx_.now.reference_for.find(object);
+    return r == ctx_.now.reference_for.end() || r->second == reference || moves_of_object <= 1;
+  }
+
+  // Resolves the relation of a move step (feedback, preferences, examples, seeded choice);
+  // `moves_of_object` counts the instruction's moves of the step's object.
+  void Resolve(Step& s, std::size_t index, int moves_of_object) const {
     if (s.kind != StepKind::kMove) return;
-    if (auto it = ctx_.now.relation_for.find(s.object); it != ctx_.now.relation_for.end()) {
-      s.relation = it->second;
+    if (CorrectionApplies(s.object, s.reference, moves_of_object)) {
+      s.relation = ctx_.now.relation_for.at(s.object);
       if (auto r = ctx_.now.reference_for.find(s.object); r != ctx_.now.reference_for.end()) s.reference = r->second;
       s.note = "as the operator corrected";
       return;
@@ -292,10 +302,12 @@ class Planner {
   // later steps (the symbolic plan); without, every step uses the positions of the prompt.
   std::vector<Unit> PlanUnits(std::vector<Step> steps, bool track) {
     std::map<std::string, Point> where = position_;
+    std::map<std::string, int> moves;
+    for (const Step& s : steps) moves[s.object] += s.kind == StepKind::kMove;
     std::vector<Unit> units;
     for (std::size_t i = 0; i < steps.size(); ++i) {
       Step& s = steps[i];
-      Resolve(s, i);
+      Resolve(s, i, moves[s.object]);
       Unit u;
       u.kind = s.kind;
       u.object = s.object;
@@ -400,6 +412,8 @@ class Planner {
       }
       return std::string();
     };
+    std::map<std::string, int> placements;  // place/move tasks per object
+    for (const TaskEntry& t : tasks) placements[t.object] += t.action == "place" || t.action == "move";
     for (const TaskEntry& t : tasks) {
       const bool continues = open && units[*open].object == t.object;
       if (t.action == "pick") {
@@ -438,8 +452,8 @@ class Planner {
         u.group = group_of(t.object);
         // Feedback given after this task list was approved overrides its relation.
         const RelationGroup* g = lex_.FindGroup(u.group);
-        if (auto it = ctx_.now.relation_for.find(u.object); it != ctx_.now.relation_for.end()) {
-          u.relation = it->second;
+        if (CorrectionApplies(u.object, u.reference, placements[u.object])) {
+          u.relation = ctx_.now.relation_for.at(u.object);
         } else if (auto p = ctx_.now.preference.find(u.group); g && p != ctx_.now.preference.end()) {
           u.relation = p->second;
         } else if (auto any = ctx_.now.preference.find("*"); g && g->readings.size() > 1 && any != ctx_.now.preference.end()) {

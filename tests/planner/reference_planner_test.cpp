@@ -176,6 +176,21 @@ TEST_F(ReferencePlannerTest, ReadsFeedbackAsTheAgentQuotesIt) {
   EXPECT_NEAR(poses[4][1].get<double>(), 0.1 + 0.08, 1e-9) << poses.dump();  // blue at y 0.1 (right frame)
 }
 
+TEST_F(ReferencePlannerTest, ACorrectionNamingAReferenceChangesOnlyThatMove) {
+  // The red cube is moved twice; the operator corrects the second move only.
+  const auto answer = Answer(testing::PlanTasks(
+      "Put the red cube on top of the purple cube, then move it next to the blue cube.", Environment(DefaultLayout()),
+      "- The operator rejected an earlier plan and said: \"Not quite: when I say next to I mean on its right. The red "
+      "cube goes to the right of the blue cube.\""));
+  std::vector<std::pair<std::string, std::string>> placements;
+  for (const auto& task : answer["tasks"]) {
+    if (task["action"] == "place") placements.emplace_back(task["relation"], task["reference"]);
+  }
+  ASSERT_EQ(placements.size(), 2u) << answer.dump();
+  EXPECT_EQ(placements[0], std::make_pair(std::string("on_top"), std::string("purple cube"))) << answer.dump();
+  EXPECT_EQ(placements[1], std::make_pair(std::string("right_of"), std::string("blue cube"))) << answer.dump();
+}
+
 TEST_F(ReferencePlannerTest, WithoutAPreferenceDifferentSeedsGiveDifferentReadings) {
   std::set<std::string> readings;
   for (std::int64_t seed = 0; seed < 20; ++seed) {
