@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
-#include <sstream>
 
 #include "kecra/core/error.hpp"
-#include "kecra/core/log.hpp"
 #include "kecra/llm/llm_error.hpp"
 #include "kecra/perception/description.hpp"
 #include "kecra/render/image_io.hpp"
@@ -154,7 +152,6 @@ class KecraAgent::Nodes {
   }
 
   NodeResult PlanTasks(json& state, const json*) {
-    if (state["environment"].get<std::string>().empty()) state["environment"] = Perceive();
     if (parts_.retrieval && state["task_examples"].empty() && state["task_round"] == 0) {
       const std::string examples = parts_.retrieval->PlanExamples(state["instruction"], state["environment"]);
       if (!examples.empty()) state["task_examples"].push_back(examples);

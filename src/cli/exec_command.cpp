@@ -3,8 +3,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 #include <sstream>
 
 #include "commands.hpp"
@@ -12,8 +10,6 @@
 #include "video.hpp"
 #include "kecra/core/error.hpp"
 #include "kecra/motion/executor.hpp"
-#include "kecra/render/image_io.hpp"
-#include "kecra/render/renderer.hpp"
 #include "kecra/scenario/predicates.hpp"
 #include "kecra/scenario/scenario.hpp"
 

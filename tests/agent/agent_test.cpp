@@ -131,25 +131,19 @@ TEST_F(AgentTest, RewindToConfirmTasksRestoresTheWorldAndBranches) {
   EXPECT_EQ(rewound.status, EpisodeStatus::kSuccess) << rewound.detail;
   const auto history = checkpoints_->History("t6");
   EXPECT_GT(history.size(), history_before);
-  // The first checkpoint of the new branch holds the world exactly as saved at Confirm Tasks.
-  const graph::Checkpoint saved = checkpoints_->Get(confirm_tasks);
-  std::optional<graph::Checkpoint> child;
-  int children = 0;
+  // The rewound checkpoint has two children (the original branch and the new one); the new
+  // branch's first checkpoint holds the world exactly as saved at Confirm Tasks.
+  std::vector<std::int64_t> children;
   for (const auto& info : history) {
-    if (info.parent_id == confirm_tasks) {
-      ++children;
-      if (!child) child = checkpoints_->Get(info.checkpoint_id);
-    }
+    if (info.parent_id == confirm_tasks) children.push_back(info.checkpoint_id);
   }
-  EXPECT_EQ(children, 2);  // the original branch and the rewound one
-  ASSERT_TRUE(child && child->world_snapshot && saved.world_snapshot);
+  ASSERT_EQ(children.size(), 2u);
+  const graph::Checkpoint saved = checkpoints_->Get(confirm_tasks);
+  const graph::Checkpoint rewound_child = checkpoints_->Get(children.back());
+  ASSERT_TRUE(saved.world_snapshot && rewound_child.world_snapshot);
   sim::SceneState a(*loaded_.model), b(*loaded_.model);
   a.RestoreSnapshot(*saved.world_snapshot);
-  const graph::Checkpoint newest_child = checkpoints_->Get(history.back().parent_id ? [&] {
-    for (auto it = history.rbegin(); it != history.rend(); ++it) if (it->parent_id == confirm_tasks) return it->checkpoint_id;
-    return confirm_tasks;
-  }() : confirm_tasks);
-  b.RestoreSnapshot(*newest_child.world_snapshot);
+  b.RestoreSnapshot(*rewound_child.world_snapshot);
   for (std::size_t i = 0; i < loaded_.model->objects().size(); ++i) {
     EXPECT_LT((a.ObjectPose(static_cast<int>(i)).position - b.ObjectPose(static_cast<int>(i)).position).norm(), 1e-9);
   }
