@@ -35,6 +35,14 @@ TEST(CliTest, HelpWorksForTheAppAndEverySubcommand) {
   const auto render = RunKecra("render --help");
   EXPECT_EQ(render.status, 0);
   EXPECT_NE(render.output.find("--segmentation"), std::string::npos);
+  // Each subcommand documents one of its own options.
+  const std::pair<const char*, const char*> commands[] = {
+      {"exec", "--video"}, {"chat", "--resume"}, {"trial", "--index"}, {"perceive", "--query"}, {"llm", "chat"}};
+  for (const auto& [command, option] : commands) {
+    const auto help = RunKecra(std::string(command) + " --help");
+    EXPECT_EQ(help.status, 0) << command << ": " << help.output;
+    EXPECT_NE(help.output.find(option), std::string::npos) << command << ": " << help.output;
+  }
 }
 
 TEST(CliTest, RenderWritesRgbDepthAndSegmentation) {
