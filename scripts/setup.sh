@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages kecra needs, then configures and builds Release into build/.
+# Installs the Debian 12 packages kecra needs, then configures and builds Release into build/,
+# with warnings as errors (the code compiles warning-free with Debian 12's GCC; pass
+# -DKECRA_WERROR=OFF for another compiler). scripts/test.sh reuses this build as it is.
 # Non-interactive and idempotent; works as root (no sudo needed) or as a user with sudo.
 # Usage: scripts/setup.sh [--no-build] [extra cmake -D options...]
 set -euo pipefail
@@ -10,7 +12,7 @@ cmake_extra=()
 for arg in "$@"; do
   case "$arg" in
     --no-build) build=0 ;;
-    -h|--help) sed -n '2,4p' "$0" | sed 's/^# //'; exit 0 ;;
+    -h|--help) sed -n '2,6p' "$0" | sed 's/^# //'; exit 0 ;;
     *) cmake_extra+=("$arg") ;;
   esac
 done
@@ -43,6 +45,6 @@ else
 fi
 
 if [ "$build" -eq 1 ]; then
-  cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=Release "${cmake_extra[@]}"
+  cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=Release -DKECRA_WERROR=ON "${cmake_extra[@]}"
   cmake --build "$here/build" -j"$(nproc)"
 fi

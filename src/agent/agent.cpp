@@ -4,16 +4,17 @@
 #include <cctype>
 
 #include "kecra/core/error.hpp"
+#include "kecra/core/text.hpp"
 #include "kecra/llm/llm_error.hpp"
 #include "kecra/perception/description.hpp"
 #include "kecra/render/image_io.hpp"
-#include "kecra/scenario/predicates.hpp"
 
 namespace kecra::agent {
 namespace {
 
 using nlohmann::json;
 using graph::NodeResult;
+using dialogue::OperatorAnswer;
 
 constexpr const char* kPlanTasks = "plan_tasks";
 constexpr const char* kConfirmTasks = "confirm_tasks";
@@ -24,6 +25,8 @@ constexpr const char* kConfirmPoses = "confirm_poses";
 constexpr const char* kPromptOnly = "prompt_only";
 // The engine's own cap on node executions (Pose Fix and re-asks included), far above the paper's.
 constexpr int kEngineStepCap = 400;
+// Simulated seconds the world runs after an execution so that what was placed comes to rest.
+constexpr double kSettleAfterExecution = 0.3;
 
 // The world as bytes for checkpoints.
 class SceneSnapshotter final : public graph::WorldSnapshotter {
@@ -37,28 +40,36 @@ class SceneSnapshotter final : public graph::WorldSnapshotter {
 };
 
 // "None." for an empty section, else the lines.
-std::string Section(const std::vector<std::string>& lines) {
-  if (lines.empty()) return "None.";
-  std::string out;
-  for (const std::string& line : lines) out += (out.empty() ? "" : "\n") + line;
-  return out;
-}
+std::string Section(const std::vector<std::string>& lines) { return lines.empty() ? "None." : Join(lines, "\n"); }
 
-std::vector<std::string> Strings(const json& array) {
+// The worded problems of a pose answer.
+std::vector<std::string> Texts(const std::vector<vocab::PoseIssue>& issues) {
   std::vector<std::string> out;
-  for (const auto& item : array) out.push_back(item.get<std::string>());
+  for (const auto& issue : issues) out.push_back(issue.Text());
   return out;
 }
 
-json MessagesJson(const std::vector<llm::ChatMessage>& messages) {
-  json out = json::array();
-  for (const auto& m : messages) out.push_back({{"role", llm::RoleName(m.role)}, {"content", m.content}});
-  return out;
+json AnswerJson(const OperatorAnswer& answer) { return {{"approved", answer.approved}, {"correction", answer.correction}}; }
+
+// True when the instruction names the object: every word of its name but the last (its colour,
+// "beer") appears, or the whole name when it is one word ("gear").
+bool Names(const std::vector<std::string>& instruction, const std::string& object) {
+  std::vector<std::string> name = Words(object);
+  if (name.size() > 1) name.pop_back();
+  for (const std::string& word : name) {
+    if (std::find(instruction.begin(), instruction.end(), word) == instruction.end()) return false;
+  }
+  return !name.empty();
 }
 
-std::vector<llm::ChatMessage> MessagesFrom(const json& array) {
-  std::vector<llm::ChatMessage> out;
-  for (const auto& m : array) out.push_back({llm::ParseRole(m.at("role").get<std::string>()), m.at("content").get<std::string>()});
+// A thread id as a file name: every character but letters, digits, '-' and '.' becomes '_'
+// (Table 1 thread ids hold '/').
+std::string FileNameOf(const std::string& thread_id) {
+  std::string out = thread_id;
+  for (char& c : out) {
+    const auto u = static_cast<unsigned char>(c);
+    if (!(u < 128 && (std::isalnum(u) || c == '-' || c == '.'))) c = '_';
+  }
   return out;
 }
 
@@ -86,13 +97,13 @@ class KecraAgent::Nodes {
   std::filesystem::path Snapshot(const std::string& thread, const std::string& label) {
     if (config_.image_dir.empty()) return {};
     std::filesystem::create_directories(config_.image_dir);
-    const auto path = config_.image_dir / (thread + "_" + label + ".png");
+    const auto path = config_.image_dir / (FileNameOf(thread) + "_" + label + ".png");
     render::WriteRgb(path, parts_.renderer->Render(*parts_.world).rgb);
     return path;
   }
 
   // One LLM call, recorded; throws llm::LlmError on failure.
-  std::string Call(json& state, const char* node, const std::vector<llm::ChatMessage>& messages) {
+  std::string Call(AgentState& state, const char* node, const std::vector<llm::ChatMessage>& messages) {
     llm::ChatRequest request;
     request.model = config_.model;
     request.messages = messages;
@@ -100,67 +111,64 @@ class KecraAgent::Nodes {
     request.seed = config_.seed;
     request.response_format = llm::ResponseFormat::JsonObject();
     const llm::ChatResponse response = parts_.chat->Complete(request);
-    state["record"]["llm_calls"].push_back({{"node", node},
-                                             {"messages", MessagesJson(messages)},
-                                             {"answer", response.text},
-                                             {"finish_reason", response.finish_reason},
-                                             {"prompt_tokens", response.usage.prompt_tokens},
-                                             {"completion_tokens", response.usage.completion_tokens},
-                                             {"latency_s", response.latency_s},
-                                             {"from_cache", response.from_cache}});
+    state.llm_calls.push_back({node, messages, response.text, response.finish_reason, response.usage.prompt_tokens,
+                               response.usage.completion_tokens, response.latency_s, response.from_cache});
     return response.text;
   }
 
-  void Visit(json& state, const char* node, json details) {
-    state["record"]["node_visits"].push_back({{"node", node}, {"step", state["steps"]}, {"details", std::move(details)}});
+  static void Visit(AgentState& state, const char* node, std::string outcome) {
+    state.visits.push_back({node, state.steps, std::move(outcome)});
   }
 
-  NodeResult Finish(json& state, EpisodeStatus status, const std::string& detail) {
-    state["status"] = EpisodeStatusName(status);
-    state["detail"] = detail;
+  static NodeResult Finish(AgentState& state, EpisodeStatus status, const std::string& detail) {
+    state.status = status;
+    state.detail = detail;
     return NodeResult::End();
   }
 
-  // Parses and validates a pose answer; returns the issues (empty: valid) and stores the poses.
-  std::vector<std::string> CheckPoses(json& state, const std::string& answer) {
-    std::vector<std::string> issues;
-    const auto extracted = ExtractJson(answer);
-    const motion::PoseListParse parse = motion::ParsePoseList(extracted ? extracted->dump() : answer);
-    for (const auto& issue : parse.issues) issues.push_back(issue.reason);
-    if (issues.empty()) {
-      for (const auto& issue : executor_.Validate(*parts_.world, parse.poses)) issues.push_back(issue.reason);
-    }
-    if (issues.empty()) {
-      json poses = json::array();
-      for (const auto& pose : parse.poses) poses.push_back(pose.ToValues());
-      state["poses"] = poses;
-    }
-    for (const auto& issue : issues) state["record"]["validation_errors"].push_back(issue);
+  // Asks the retrieval hook (when there is one) and records what it gave; returns the examples.
+  template <typename Ask>
+  std::string Retrieve(AgentState& state, RetrievalPoint point, const std::string& query, Ask ask) {
+    if (!parts_.retrieval) return "";
+    std::string examples = ask(*parts_.retrieval);
+    state.retrievals.push_back({point, query, examples});
+    return examples;
+  }
+
+  // Parses and validates a pose answer; returns the problems (empty: valid) and stores the poses.
+  std::vector<vocab::PoseIssue> CheckPoses(AgentState& state, const std::string& answer) {
+    const auto extracted = vocab::ExtractJson(answer);
+    const vocab::PoseListParse parse = vocab::ParsePoseList(extracted ? extracted->dump() : answer);
+    std::vector<vocab::PoseIssue> issues = parse.issues;
+    if (issues.empty()) issues = executor_.Validate(*parts_.world, parse.poses);
+    if (issues.empty()) state.poses = parse.poses;
+    for (const auto& text : Texts(issues)) state.validation_errors.push_back(text);
     return issues;
   }
 
-  std::vector<llm::ChatMessage> PlanMessages(const json& state) {
+  std::vector<llm::ChatMessage> PlanMessages(const AgentState& state) {
     std::vector<std::string> feedback;
-    for (const auto& correction : Strings(state["task_feedback"])) {
+    for (const auto& correction : state.task_feedback) {
       feedback.push_back("The operator rejected an earlier plan and said: \"" + correction + "\"");
     }
     return {{llm::Role::kSystem, prompts_.Template("plan_tasks.system")},
-            {llm::Role::kUser, prompts_.Render("plan_tasks.user", {{"environment", state["environment"].get<std::string>()},
-                                                                    {"examples", Section(Strings(state["task_examples"]))},
+            {llm::Role::kUser, prompts_.Render("plan_tasks.user", {{"environment", state.environment},
+                                                                    {"examples", Section(state.task_examples)},
                                                                     {"feedback", Section(feedback)},
-                                                                    {"instruction", state["instruction"].get<std::string>()}})}};
+                                                                    {"instruction", state.instruction}})}};
   }
 
-  NodeResult PlanTasks(json& state, const json*) {
-    if (parts_.retrieval && state["task_examples"].empty() && state["task_round"] == 0) {
-      const std::string examples = parts_.retrieval->PlanExamples(state["instruction"], state["environment"]);
-      if (!examples.empty()) state["task_examples"].push_back(examples);
+  NodeResult PlanTasks(AgentState& state, const json*) {
+    if (state.task_examples.empty() && state.task_round == 0) {
+      const std::string examples = Retrieve(state, RetrievalPoint::kPlanTasks, state.instruction,
+                                            [&](Retrieval& r) { return r.PlanExamples(state.instruction, state.environment); });
+      if (!examples.empty()) state.task_examples.push_back(examples);
     }
     std::vector<llm::ChatMessage> messages = PlanMessages(state);
-    if (state.contains("task_reask")) {  // a malformed answer: show it and its problems
-      messages.push_back({llm::Role::kAssistant, state["task_reask"]["answer"]});
-      messages.push_back({llm::Role::kUser, prompts_.Render("task_reask.user", {{"previous_answer", state["task_reask"]["answer"]},
-                                                                                {"errors", state["task_reask"]["errors"]}})});
+    if (state.task_reask) {  // a malformed answer: show it and its problems
+      messages.push_back({llm::Role::kAssistant, state.task_reask->answer});
+      messages.push_back({llm::Role::kUser, prompts_.Render("task_reask.user", {{"previous_answer", state.task_reask->answer},
+                                                                                {"errors", Section(state.task_reask->errors)}})});
     }
     std::string answer;
     try {
@@ -168,66 +176,79 @@ class KecraAgent::Nodes {
     } catch (const llm::LlmError& e) {
       return Finish(state, EpisodeStatus::kLlmError, e.what());
     }
-    const TaskListParse parse = ParseTaskList(answer);
+    const vocab::TaskListParse parse = vocab::ParseTaskList(answer);
     if (!parse.ok()) {
-      Visit(state, kPlanTasks, {{"malformed", parse.errors}});
-      for (const auto& error : parse.errors) state["record"]["validation_errors"].push_back(error);
-      if (state["task_reasks"].get<int>() >= config_.max_task_reasks) {
+      Visit(state, kPlanTasks, std::to_string(parse.errors.size()) + " problems in the task list");
+      state.validation_errors.insert(state.validation_errors.end(), parse.errors.begin(), parse.errors.end());
+      if (state.task_reasks >= config_.max_task_reasks) {
         return Finish(state, EpisodeStatus::kInvalidOutput, "the task list stayed malformed after " +
                                                                std::to_string(config_.max_task_reasks) + " re-asks: " + parse.errors[0]);
       }
-      state["task_reasks"] = state["task_reasks"].get<int>() + 1;
-      state["task_reask"] = {{"answer", answer}, {"errors", Section(parse.errors)}};
+      ++state.task_reasks;
+      state.task_reask = TaskReask{answer, parse.errors};
       return NodeResult::Goto(kPlanTasks);
     }
-    state.erase("task_reask");
-    json tasks = json::array();
-    for (const auto& task : parse.tasks) tasks.push_back(task.ToJson());
-    state["tasks"] = tasks;
-    state["steps"] = state["steps"].get<int>() + 1;
-    Visit(state, kPlanTasks, {{"tasks", tasks}});
+    state.task_reask.reset();
+    state.tasks = parse.tasks;
+    ++state.steps;
+    Visit(state, kPlanTasks, std::to_string(parse.tasks.size()) + " tasks");
     return NodeResult::Goto(kConfirmTasks);
   }
 
-  NodeResult ConfirmTasks(json& state, const json* answer) {
-    if (!answer) return NodeResult::Interrupt({{"checkpoint", kConfirmTasks}, {"tasks", state["tasks"]}});
-    const bool approved = answer->value("approved", false);
-    const std::string correction = answer->value("correction", "");
-    if (!approved && correction.empty()) {
-      state["record"]["operator_answers"].push_back({{"node", kConfirmTasks}, {"ignored", "empty answer"}});
-      return NodeResult::Interrupt({{"checkpoint", kConfirmTasks}, {"tasks", state["tasks"]},
-                                    {"message", "the answer was empty: approve, or say what is wrong"}});
+  // The answer at a confirm node, or nullopt (and a record) when it was empty and must be asked again.
+  static std::optional<OperatorAnswer> Accept(AgentState& state, const char* node, const json& value) {
+    const OperatorAnswer answer{value.value("approved", false), value.value("correction", ""), std::nullopt};
+    if (!answer.approved && answer.correction.empty()) {
+      state.answers.push_back({node, false, "", true});
+      return std::nullopt;
     }
-    state["steps"] = state["steps"].get<int>() + 1;
-    state["record"]["operator_answers"].push_back({{"node", kConfirmTasks}, {"approved", approved}, {"correction", correction}});
-    Visit(state, kConfirmTasks, {{"approved", approved}});
-    if (approved) return NodeResult::Goto(kGeneratePoses);
-    if (state["steps"].get<int>() + 2 > config_.step_cap) return Finish(state, EpisodeStatus::kStepCap, "step cap reached at Confirm Tasks");
-    state["task_feedback"].push_back(correction);
-    state["task_round"] = state["task_round"].get<int>() + 1;
-    state["task_reasks"] = 0;
-    if (parts_.retrieval) {
-      const std::string examples = parts_.retrieval->TaskCorrectionExamples(state["instruction"], correction);
-      if (!examples.empty()) state["task_examples"].push_back(examples);
-    }
+    ++state.steps;
+    state.answers.push_back({node, answer.approved, answer.correction, false});
+    Visit(state, node, answer.approved ? "approved" : "corrected");
+    return answer;
+  }
+
+  static NodeResult AskAgain(const char* node) {
+    return NodeResult::Interrupt({{"checkpoint", node}, {"message", "the answer was empty: approve, or say what is wrong"}});
+  }
+
+  NodeResult ConfirmTasks(AgentState& state, const json* value) {
+    if (!value) return NodeResult::Interrupt({{"checkpoint", kConfirmTasks}});
+    const auto answer = Accept(state, kConfirmTasks, *value);
+    if (!answer) return AskAgain(kConfirmTasks);
+    if (answer->approved) return NodeResult::Goto(kGeneratePoses);
+    if (state.steps + 2 > config_.step_cap) return Finish(state, EpisodeStatus::kStepCap, "step cap reached at Confirm Tasks");
+    state.task_feedback.push_back(answer->correction);
+    ++state.task_round;
+    state.task_reasks = 0;
+    const std::string examples = Retrieve(state, RetrievalPoint::kConfirmTasks, answer->correction, [&](Retrieval& r) {
+      return r.TaskCorrectionExamples(state.instruction, answer->correction);
+    });
+    if (!examples.empty()) state.task_examples.push_back(examples);
     return NodeResult::Goto(kPlanTasks);
   }
 
-  std::vector<llm::ChatMessage> PoseMessages(const json& state) {
+  std::vector<llm::ChatMessage> PoseMessages(const AgentState& state) {
     std::vector<std::string> feedback;
-    for (const auto& correction : Strings(state["pose_feedback"])) {
+    for (const auto& correction : state.pose_feedback) {
       feedback.push_back("After the previous execution the operator said: \"" + correction + "\"");
     }
     return {{llm::Role::kSystem, prompts_.Template("generate_poses.system")},
-            {llm::Role::kUser,
-             prompts_.Render("generate_poses.user", {{"environment", state["environment"].get<std::string>()},
-                                                     {"tasks", json{{"tasks", state["tasks"]}}.dump()},
-                                                     {"examples", Section(Strings(state["pose_examples"]))},
-                                                     {"feedback", Section(feedback)},
-                                                     {"instruction", state["instruction"].get<std::string>()}})}};
+            {llm::Role::kUser, prompts_.Render("generate_poses.user", {{"environment", state.environment},
+                                                                       {"tasks", vocab::FormatTaskList(state.tasks)},
+                                                                       {"examples", Section(state.pose_examples)},
+                                                                       {"feedback", Section(feedback)},
+                                                                       {"instruction", state.instruction}})}};
   }
 
-  NodeResult GeneratePoses(json& state, const json*) {
+  // After a pose answer: execute it, or show the model its problems (Pose Fix).
+  NodeResult RouteAfterPoses(AgentState& state, const char* node, const std::string& answer) {
+    state.pose_issues = CheckPoses(state, answer);
+    Visit(state, node, state.pose_issues.empty() ? "valid" : std::to_string(state.pose_issues.size()) + " problems");
+    return NodeResult::Goto(state.pose_issues.empty() ? kExecute : kPoseFix);
+  }
+
+  NodeResult GeneratePoses(AgentState& state, const json*) {
     const std::vector<llm::ChatMessage> messages = PoseMessages(state);
     std::string answer;
     try {
@@ -235,126 +256,95 @@ class KecraAgent::Nodes {
     } catch (const llm::LlmError& e) {
       return Finish(state, EpisodeStatus::kLlmError, e.what());
     }
-    state["steps"] = state["steps"].get<int>() + 1;
-    state["fixes_this_round"] = 0;
-    state["pose_conversation"] = MessagesJson(messages);
-    state["pose_conversation"].push_back({{"role", "assistant"}, {"content", answer}});
-    const auto issues = CheckPoses(state, answer);
-    Visit(state, kGeneratePoses, {{"valid", issues.empty()}});
-    if (issues.empty()) return NodeResult::Goto(kExecute);
-    state["pose_issues"] = issues;
-    return NodeResult::Goto(kPoseFix);
+    ++state.steps;
+    state.fixes_this_round = 0;
+    state.pose_conversation = messages;
+    state.pose_conversation.push_back({llm::Role::kAssistant, answer});
+    return RouteAfterPoses(state, kGeneratePoses, answer);
   }
 
-  NodeResult PoseFix(json& state, const json*) {
-    if (state["fixes_this_round"].get<int>() >= config_.max_pose_fixes) {
-      return Finish(state, EpisodeStatus::kInvalidOutput,
-                    "the pose list was still invalid after " + std::to_string(config_.max_pose_fixes) +
-                        " fixes: " + Strings(state["pose_issues"]).front());
+  NodeResult PoseFix(AgentState& state, const json*) {
+    if (state.fixes_this_round >= config_.max_pose_fixes) {
+      return Finish(state, EpisodeStatus::kInvalidOutput, "the pose list was still invalid after " +
+                                                             std::to_string(config_.max_pose_fixes) +
+                                                             " fixes: " + state.pose_issues.front().Text());
     }
-    std::vector<llm::ChatMessage> messages = MessagesFrom(state["pose_conversation"]);
+    std::vector<llm::ChatMessage> messages = state.pose_conversation;
     const std::string previous = messages.back().content;
     messages.push_back({llm::Role::kUser, prompts_.Render("pose_fix.user", {{"previous_answer", previous},
-                                                                            {"errors", Section(Strings(state["pose_issues"]))}})});
+                                                                            {"errors", Section(Texts(state.pose_issues))}})});
     std::string answer;
     try {
       answer = Call(state, kPoseFix, messages);
     } catch (const llm::LlmError& e) {
       return Finish(state, EpisodeStatus::kLlmError, e.what());
     }
-    state["fixes"] = state["fixes"].get<int>() + 1;
-    state["fixes_this_round"] = state["fixes_this_round"].get<int>() + 1;
+    ++state.fixes;
+    ++state.fixes_this_round;
     messages.push_back({llm::Role::kAssistant, answer});
-    state["pose_conversation"] = MessagesJson(messages);
-    const auto issues = CheckPoses(state, answer);
-    Visit(state, kPoseFix, {{"valid", issues.empty()}, {"issues", issues}});
-    if (issues.empty()) return NodeResult::Goto(kExecute);
-    state["pose_issues"] = issues;
-    return NodeResult::Goto(kPoseFix);
+    state.pose_conversation = messages;
+    return RouteAfterPoses(state, kPoseFix, answer);
   }
 
-  // Runs the validated poses; the report stays with the agent for the Confirm Poses review.
-  NodeResult Execute(json& state, const json*) {
-    std::vector<motion::Pose> poses = motion::ParsePoseList(state["poses"].dump()).poses;
+  // Runs the validated poses; the report goes into the state for the Confirm Poses review.
+  NodeResult Execute(AgentState& state, const json*) {
     // Scheduled perturbations happen once per episode, in its first execution.
-    const bool first = state["record"]["executions"].empty();
-    last_execution_ = executor_.Execute(*parts_.world, poses, first ? parts_.slips : std::vector<motion::SlipEvent>{});
-    json events = json::array();
-    for (const auto& event : last_execution_.events) events.push_back({{"t", event.time}, {"pose", event.pose_index}, {"text", event.text}});
-    state["record"]["executions"].push_back({{"status", motion::ExecutionStatusName(last_execution_.status)},
-                                             {"events", events},
-                                             {"sim_seconds", last_execution_.sim_seconds},
-                                             {"wall_seconds", last_execution_.wall_seconds}});
-    state["last_events"] = events;
-    Visit(state, kExecute, {{"status", motion::ExecutionStatusName(last_execution_.status)}});
-    if (last_execution_.status == motion::ExecutionStatus::kSimulationError) {
-      return Finish(state, EpisodeStatus::kSimulationError, last_execution_.issues.empty() ? "" : last_execution_.issues[0].reason);
+    const bool first = state.executions.empty();
+    ExecutionRecord record{state.poses, executor_.Execute(*parts_.world, state.poses,
+                                                          first ? parts_.slips : std::vector<motion::SlipEvent>{})};
+    const motion::ExecutionReport& report = record.report;
+    state.executions.push_back(record);
+    Visit(state, kExecute, motion::ExecutionStatusName(report.status));
+    if (report.status == motion::ExecutionStatus::kSimulationError) {
+      return Finish(state, EpisodeStatus::kSimulationError, report.issues.empty() ? "" : report.issues[0].Text());
     }
-    parts_.world->StepFor(0.3);  // let what was placed come to rest before anyone judges it
-    if (config_.mode == AgentMode::kPromptOnly) return Judge(state);
+    parts_.world->StepFor(kSettleAfterExecution);
+    if (config_.mode == AgentMode::kPromptOnly) {
+      return Finish(state, EpisodeStatus::kExecuted, "the one-shot plan was executed (prompt-only: no review)");
+    }
     return NodeResult::Goto(kConfirmPoses);
   }
 
-  NodeResult ConfirmPoses(json& state, const json* answer) {
-    if (!answer) return NodeResult::Interrupt({{"checkpoint", kConfirmPoses}, {"poses", state["poses"]}, {"events", state["last_events"]}});
-    const bool approved = answer->value("approved", false);
-    const std::string correction = answer->value("correction", "");
-    if (!approved && correction.empty()) {
-      state["record"]["operator_answers"].push_back({{"node", kConfirmPoses}, {"ignored", "empty answer"}});
-      return NodeResult::Interrupt({{"checkpoint", kConfirmPoses}, {"poses", state["poses"]}, {"events", state["last_events"]},
-                                    {"message", "the answer was empty: approve, or say what is wrong"}});
-    }
-    state["steps"] = state["steps"].get<int>() + 1;
-    state["record"]["operator_answers"].push_back({{"node", kConfirmPoses}, {"approved", approved}, {"correction", correction}});
-    Visit(state, kConfirmPoses, {{"approved", approved}});
-    if (approved) return Judge(state);
-    if (state["steps"].get<int>() + 2 > config_.step_cap) return Finish(state, EpisodeStatus::kStepCap, "step cap reached at Confirm Poses");
-    state["pose_feedback"].push_back(correction);
-    state["pose_round"] = state["pose_round"].get<int>() + 1;
-    if (parts_.retrieval) {
-      const std::string examples = parts_.retrieval->PoseCorrectionExamples(state["instruction"], correction);
-      if (!examples.empty()) state["pose_examples"].push_back(examples);
-    }
-    state["environment"] = Perceive();  // the world changed: plan from what the camera sees now
+  NodeResult ConfirmPoses(AgentState& state, const json* value) {
+    if (!value) return NodeResult::Interrupt({{"checkpoint", kConfirmPoses}});
+    const auto answer = Accept(state, kConfirmPoses, *value);
+    if (!answer) return AskAgain(kConfirmPoses);
+    if (answer->approved) return Finish(state, EpisodeStatus::kApproved, "approved by the operator");
+    if (state.steps + 2 > config_.step_cap) return Finish(state, EpisodeStatus::kStepCap, "step cap reached at Confirm Poses");
+    state.pose_feedback.push_back(answer->correction);
+    ++state.pose_round;
+    const std::string examples = Retrieve(state, RetrievalPoint::kConfirmPoses, answer->correction, [&](Retrieval& r) {
+      return r.PoseCorrectionExamples(state.instruction, answer->correction);
+    });
+    if (!examples.empty()) state.pose_examples.push_back(examples);
+    state.environment = Perceive();  // the world changed: plan from what the camera sees now
     return NodeResult::Goto(kGeneratePoses);
   }
 
-  NodeResult PromptOnly(json& state, const json*) {
+  NodeResult PromptOnly(AgentState& state, const json*) {
     const std::vector<llm::ChatMessage> messages = {
         {llm::Role::kSystem, prompts_.Template("prompt_only.system")},
         {llm::Role::kUser, prompts_.Render("prompt_only.user", {{"demonstrations", config_.demonstrations.empty() ? "None." : config_.demonstrations},
-                                                                {"environment", state["environment"].get<std::string>()},
-                                                                {"instruction", state["instruction"].get<std::string>()}})}};
+                                                                {"environment", state.environment},
+                                                                {"instruction", state.instruction}})}};
     std::string answer;
     try {
       answer = Call(state, kPromptOnly, messages);
     } catch (const llm::LlmError& e) {
       return Finish(state, EpisodeStatus::kLlmError, e.what());
     }
-    state["steps"] = 1;
-    const auto issues = CheckPoses(state, answer);
-    Visit(state, kPromptOnly, {{"valid", issues.empty()}});
-    if (!issues.empty()) return Finish(state, EpisodeStatus::kInvalidOutput, issues.front());
+    state.steps = 1;
+    state.pose_issues = CheckPoses(state, answer);
+    Visit(state, kPromptOnly, state.pose_issues.empty() ? "valid" : std::to_string(state.pose_issues.size()) + " problems");
+    if (!state.pose_issues.empty()) return Finish(state, EpisodeStatus::kInvalidOutput, state.pose_issues.front().Text());
     return NodeResult::Goto(kExecute);
   }
-
-  // The end of an episode: the goal's predicates on the physics state decide success.
-  NodeResult Judge(json& state) {
-    if (!parts_.goal) return Finish(state, EpisodeStatus::kSuccess, "approved by the operator");
-    const scenario::GoalResult goal = scenario::EvaluateGoal(*parts_.goal, *parts_.scene, *parts_.world);
-    std::string detail;
-    for (const auto& result : goal.results) detail += (detail.empty() ? "" : "; ") + result.reason;
-    return Finish(state, goal.all_hold ? EpisodeStatus::kSuccess : EpisodeStatus::kGoalNotMet, detail);
-  }
-
-  const motion::ExecutionReport& last_execution() const { return last_execution_; }
 
  private:
   const AgentParts& parts_;
   const AgentConfig& config_;
   const PromptLibrary& prompts_;
   motion::Executor executor_;
-  motion::ExecutionReport last_execution_;
 };
 
 // ---------------------------------------------------------------- the agent
@@ -372,8 +362,8 @@ KecraAgent::KecraAgent(AgentParts parts, AgentConfig config, PromptLibrary promp
   }
   nodes_ = std::make_unique<Nodes>(parts_, config_, prompts_);
   Nodes* n = nodes_.get();
-  const auto bind = [n](NodeResult (Nodes::*fn)(json&, const json*)) {
-    return [n, fn](json& state, const json* answer) { return (n->*fn)(state, answer); };
+  const auto bind = [n](NodeResult (Nodes::*fn)(AgentState&, const json*)) {
+    return graph::TypedNode<AgentState>([n, fn](AgentState& state, const json* answer) { return (n->*fn)(state, answer); });
   };
   const std::string end = graph::kEnd;
   if (config_.mode == AgentMode::kPromptOnly) {
@@ -395,87 +385,65 @@ KecraAgent::KecraAgent(AgentParts parts, AgentConfig config, PromptLibrary promp
 
 KecraAgent::~KecraAgent() = default;
 
-namespace {
-
-// Lower-case words of a text.
-std::vector<std::string> Words(const std::string& text) {
-  std::vector<std::string> words(1);
-  for (unsigned char c : text) {
-    if (std::isalnum(c)) words.back() += static_cast<char>(std::tolower(c));
-    else if (!words.back().empty()) words.emplace_back();
-  }
-  if (words.back().empty()) words.pop_back();
-  return words;
-}
-
-// True when the instruction names the object: every word of its name but the last (its colour,
-// "beer") appears, or the whole name when it is one word ("gear").
-bool Names(const std::vector<std::string>& instruction, const std::string& object) {
-  std::vector<std::string> name = Words(object);
-  if (name.size() > 1) name.pop_back();
-  for (const std::string& word : name) {
-    if (std::find(instruction.begin(), instruction.end(), word) == instruction.end()) return false;
-  }
-  return !name.empty();
-}
-
-}  // namespace
-
 graph::RunOutcome KecraAgent::Start(const std::string& thread_id, const std::string& instruction) {
-  if (instruction.find_first_not_of(" \t\r\n") == std::string::npos) {
+  if (Trim(instruction).empty()) {
     throw InputError("the instruction is empty; say what the arms should do, e.g. \"put the red cube on the blue cube\"");
   }
   // The instruction must name something the camera sees; nothing is run or stored otherwise.
   const perception::PerceptionResult seen = nodes_->See();
   const std::vector<std::string> words = Words(instruction);
-  std::string in_view;
+  std::vector<std::string> in_view;
   bool named = false;
   for (const auto& object : seen.objects) {
-    in_view += (in_view.empty() ? "" : ", ") + object.name;
+    in_view.push_back(object.name);
     named = named || Names(words, object.name);
   }
   if (!named) {
     throw InputError("the instruction \"" + instruction + "\" names no object in view (in view: " +
-                     (in_view.empty() ? std::string("nothing") : in_view) + ")");
+                     (in_view.empty() ? std::string("nothing") : Join(in_view)) + ")");
   }
-  json state = {{"mode", AgentModeName(config_.mode)}, {"instruction", instruction},
-                {"environment", perception::DescribeEnvironment(*parts_.scene, seen)},
-                {"tasks", json::array()}, {"poses", json::array()}, {"task_feedback", json::array()},
-                {"pose_feedback", json::array()}, {"task_examples", json::array()}, {"pose_examples", json::array()},
-                {"steps", 0}, {"fixes", 0}, {"fixes_this_round", 0}, {"task_reasks", 0}, {"task_round", 0},
-                {"pose_round", 0}, {"last_events", json::array()}, {"status", ""}, {"detail", ""},
-                {"record", {{"node_visits", json::array()}, {"llm_calls", json::array()}, {"operator_answers", json::array()},
-                            {"validation_errors", json::array()}, {"executions", json::array()}}}};
-  return runner_->Start(thread_id, std::move(state));
+  AgentState state;
+  state.mode = config_.mode;
+  state.instruction = instruction;
+  state.environment = perception::DescribeEnvironment(*parts_.scene, seen);
+  return runner_->Start(thread_id, state);
 }
 
 graph::RunOutcome KecraAgent::Answer(const std::string& thread_id, const OperatorAnswer& answer) {
-  return runner_->Resume(thread_id, json{{"approved", answer.approved}, {"correction", answer.correction}});
+  return runner_->Resume(thread_id, AnswerJson(answer));
 }
 
 graph::RunOutcome KecraAgent::Rewind(std::int64_t checkpoint_id, const std::optional<OperatorAnswer>& answer) {
   if (!answer) return runner_->ResumeFrom(checkpoint_id, nullptr);
-  const json value{{"approved", answer->approved}, {"correction", answer->correction}};
+  const json value = AnswerJson(*answer);
   return runner_->ResumeFrom(checkpoint_id, &value);
 }
 
-OperatorAnswer KecraAgent::Ask(const graph::RunOutcome& outcome, Operator& op) {
-  const json& state = outcome.state;
-  std::vector<SubTask> tasks = ParseTaskList(json{{"tasks", state["tasks"]}}.dump()).tasks;
+OperatorAnswer KecraAgent::Ask(const graph::RunOutcome& outcome, dialogue::Operator& op) {
+  const AgentState state = outcome.state.get<AgentState>();
   const std::string where = outcome.interrupt.value("checkpoint", "");
-  const int round = state[where == kConfirmTasks ? "task_round" : "pose_round"].get<int>();
+  const int round = where == kConfirmTasks ? state.task_round : state.pose_round;
   const std::string label = where + "_" + std::to_string(round);
   if (outcome.interrupt.contains("message")) op.Notify(outcome.interrupt["message"]);
   if (where == kConfirmTasks) {
-    TaskReview review{state["instruction"], state["environment"], tasks, nodes_->Snapshot(outcome.thread_id, label), round,
-                      outcome.thread_id, outcome.checkpoint_id};
+    dialogue::TaskReview review;
+    review.instruction = state.instruction;
+    review.environment = state.environment;
+    review.tasks = state.tasks;
+    review.world = parts_.world;
+    review.image = nodes_->Snapshot(outcome.thread_id, label);
+    review.round = round;
+    review.thread_id = outcome.thread_id;
+    review.checkpoint_id = outcome.checkpoint_id;
     return op.ReviewTasks(review);
   }
-  PoseReview review;
-  review.instruction = state["instruction"];
-  review.tasks = tasks;
-  review.poses = motion::ParsePoseList(state["poses"].dump()).poses;
-  review.execution = &nodes_->last_execution();
+  dialogue::PoseReview review;
+  review.instruction = state.instruction;
+  review.tasks = state.tasks;
+  if (!state.executions.empty()) {
+    review.poses = state.executions.back().poses;
+    review.execution = state.executions.back().report;
+  }
   review.world = parts_.world;
   review.image = nodes_->Snapshot(outcome.thread_id, label);
   review.round = round;
@@ -485,19 +453,22 @@ OperatorAnswer KecraAgent::Ask(const graph::RunOutcome& outcome, Operator& op) {
 }
 
 EpisodeResult KecraAgent::ResultOf(const graph::RunOutcome& outcome) const {
-  const json& state = outcome.state;
   EpisodeResult result;
   result.thread_id = outcome.thread_id;
-  result.steps = state.value("steps", 0);
-  result.fixes = state.value("fixes", 0);
-  result.record = state.value("record", json::object());
-  result.llm_calls = static_cast<int>(result.record.value("llm_calls", json::array()).size());
+  result.checkpoint_id = outcome.checkpoint_id;
+  result.state = outcome.state.get<AgentState>();
+  result.steps = result.state.steps;
+  result.fixes = result.state.fixes;
+  result.llm_calls = static_cast<int>(result.state.llm_calls.size());
   if (outcome.status == graph::RunStatus::kStepCap) {
     result.status = EpisodeStatus::kStepCap;
     result.detail = "the engine's node cap was reached";
+  } else if (result.state.status) {
+    result.status = *result.state.status;
+    result.detail = result.state.detail;
   } else {
-    result.status = ParseEpisodeStatus(state.value("status", "")).value_or(EpisodeStatus::kGoalNotMet);
-    result.detail = state.value("detail", "");
+    result.status = EpisodeStatus::kInvalidOutput;
+    result.detail = "the episode stopped at '" + outcome.node + "' without a final status";
   }
   return result;
 }
@@ -516,7 +487,7 @@ graph::RunOutcome KecraAgent::AsItWas(std::int64_t checkpoint_id) {
   return as_was;
 }
 
-EpisodeResult KecraAgent::Drive(graph::RunOutcome outcome, Operator& op, std::int64_t rewinding) {
+EpisodeResult KecraAgent::Drive(graph::RunOutcome outcome, dialogue::Operator& op, std::int64_t rewinding) {
   while (outcome.status == graph::RunStatus::kInterrupted) {
     const OperatorAnswer answer = Ask(outcome, op);
     if (answer.rewind_to) {  // a person went back to an earlier checkpoint
@@ -544,32 +515,19 @@ EpisodeResult KecraAgent::Drive(graph::RunOutcome outcome, Operator& op, std::in
   return ResultOf(outcome);
 }
 
-EpisodeResult KecraAgent::RunEpisode(const std::string& thread_id, const std::string& instruction, Operator& op) {
+EpisodeResult KecraAgent::RunEpisode(const std::string& thread_id, const std::string& instruction, dialogue::Operator& op) {
   return Drive(Start(thread_id, instruction), op);
 }
 
-EpisodeResult KecraAgent::RewindTo(std::int64_t checkpoint_id, Operator& op) {
+EpisodeResult KecraAgent::RewindTo(std::int64_t checkpoint_id, dialogue::Operator& op) {
   const graph::Checkpoint checkpoint = parts_.checkpoints->Get(checkpoint_id);
   if (checkpoint.info.status != graph::CheckpointStatus::kInterrupted) return Drive(Rewind(checkpoint_id, std::nullopt), op);
   // The operator answers the checkpoint again, seeing the world as it was then.
   return Drive(AsItWas(checkpoint_id), op, checkpoint_id);
 }
 
-EpisodeResult KecraAgent::ResumeThread(const std::string& thread_id, Operator& op) {
+EpisodeResult KecraAgent::ResumeThread(const std::string& thread_id, dialogue::Operator& op) {
   return Drive(runner_->Continue(thread_id), op);
 }
-
-// ---------------------------------------------------------------- ScriptedAnswers
-
-OperatorAnswer ScriptedAnswers::Next(const char* where) {
-  if (next_ >= answers_.size()) {
-    throw InputError(std::string("the scripted answer list ran out at ") + where + " (after " +
-                     std::to_string(answers_.size()) + " answers)");
-  }
-  return answers_[next_++];
-}
-
-OperatorAnswer ScriptedAnswers::ReviewTasks(const TaskReview&) { return Next("Confirm Tasks"); }
-OperatorAnswer ScriptedAnswers::ReviewPoses(const PoseReview&) { return Next("Confirm Poses"); }
 
 }  // namespace kecra::agent

@@ -1,12 +1,16 @@
 // `kecra chat [SCENARIO]`: a person talks to the assistant at the terminal. They type the
 // instruction, see the proposed sub-tasks and the executed result (a rendered image is written
-// at each checkpoint), and answer approve, a correction, "rewind N", "history" or "quit".
+// at each checkpoint), and answer approve, a correction, "rewind N", "history" or "quit". When
+// the episode ends, the scenario's goal is judged on the physics state.
+#include <ctime>
 #include <iostream>
 
 #include "commands.hpp"
 #include "kecra/core/error.hpp"
-#include "kecra/agent/terminal_operator.hpp"
-#include "session.hpp"
+#include "kecra/core/text.hpp"
+#include "kecra/harness/trial.hpp"
+#include "kecra/operators/terminal_operator.hpp"
+#include "session_options.hpp"
 
 namespace kecra::cli {
 namespace {
@@ -24,25 +28,26 @@ class ChatCommand final : public Command {
   }
 
   int Run() override {
-    auto session = OpenSession(options_);
-    agent::TerminalOperator op(std::cin, std::cout, session->checkpoints.get());
-    std::cout << "kecra chat: scenario " << session->loaded.scenario.name << ", mode " << options_.mode << ", "
-              << session->chat->Describe() << "\nObjects on the table: ";
-    for (std::size_t i = 0; i < session->objects.size(); ++i) std::cout << (i ? ", " : "") << session->objects[i];
-    std::cout << "\nImages of each checkpoint go to " << options_.images << "/\n";
-    agent::EpisodeResult result;
+    scenario::LoadedScenario loaded = scenario::LoadScenarioWithModel(scenario::FindScenario(options_.scenario));
+    auto bench = OpenWorkbench(options_, std::move(loaded.model));
+    harness::Cell cell(*bench, loaded.scenario, options_.layout_seed, CellOptionsOf(options_));
+    operators::TerminalOperator op(std::cin, std::cout, &bench->checkpoints());
+    std::cout << "kecra chat: scenario " << loaded.scenario.name << ", mode " << options_.mode << ", "
+              << bench->chat().Describe() << "\nObjects on the table: " << Join(cell.objects())
+              << "\nImages of each checkpoint go to " << options_.images << "/\n";
+    agent::EpisodeResult episode;
     try {
       if (!resume_.empty()) {
-        result = session->agent->ResumeThread(resume_, op);
+        episode = cell.agent().ResumeThread(resume_, op);
       } else {
         if (thread_.empty()) thread_ = "chat-" + std::to_string(std::time(nullptr));
         for (;;) {  // ask again until the instruction names something on the table
           if (instruction_.empty()) {
             std::cout << "instruction> " << std::flush;
-            if (!std::getline(std::cin, instruction_)) throw agent::OperatorQuit("no instruction given");
+            if (!std::getline(std::cin, instruction_)) throw operators::OperatorQuit("no instruction given");
           }
           try {
-            result = session->agent->RunEpisode(thread_, instruction_, op);
+            episode = cell.agent().RunEpisode(thread_, instruction_, op);
             break;
           } catch (const InputError& e) {
             std::cout << "note: " << e.what() << "\n";
@@ -50,14 +55,16 @@ class ChatCommand final : public Command {
           }
         }
       }
-    } catch (const agent::OperatorQuit& quit) {
+    } catch (const operators::OperatorQuit& quit) {
       std::cout << "\n" << quit.what() << " (kecra chat --resume THREAD --checkpoints " << options_.checkpoints << ")\n";
       return 0;
     }
-    std::cout << "\nepisode " << result.thread_id << ": " << agent::EpisodeStatusName(result.status) << " after "
-              << result.steps << " steps, " << result.fixes << " pose fixes, " << result.llm_calls << " LLM calls\n"
-              << result.detail << "\n";
-    return result.status == agent::EpisodeStatus::kSuccess ? 0 : 1;
+    const harness::Judgement judged = harness::JudgeEpisode(cell, episode);
+    std::cout << "\nepisode " << episode.thread_id << ": " << harness::TrialStatusName(judged.status) << " after "
+              << episode.steps << " steps, " << episode.fixes << " pose fixes, " << episode.llm_calls << " LLM calls ("
+              << agent::EpisodeStatusName(episode.status) << ")\n"
+              << judged.detail << "\n";
+    return judged.status == harness::TrialStatus::kSuccess ? 0 : 1;
   }
 
  private:

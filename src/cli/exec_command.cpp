@@ -6,9 +6,9 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "session.hpp"
 #include "video.hpp"
 #include "kecra/core/error.hpp"
+#include "kecra/harness/cell.hpp"
 #include "kecra/motion/executor.hpp"
 #include "kecra/scenario/predicates.hpp"
 #include "kecra/scenario/scenario.hpp"
@@ -31,7 +31,7 @@ class ExecCommand final : public Command {
   }
 
   int Run() override {
-    const fs::path path = ResolveScenario(scenario_);
+    const fs::path path = scenario::FindScenario(scenario_);
     scenario::LoadedScenario loaded = scenario::LoadScenarioWithModel(path);
     const sim::SceneModel& scene = *loaded.model;
     const scenario::Scenario& s = loaded.scenario;
@@ -43,7 +43,7 @@ class ExecCommand final : public Command {
     const motion::PoseListParse parse = motion::ParsePoseList(text.str());
     if (!parse.ok()) {
       std::string message = "pose file '" + poses_ + "' is malformed:";
-      for (const auto& issue : parse.issues) message += " " + issue.reason + ";";
+      for (const auto& issue : parse.issues) message += " " + issue.Text() + ";";
       throw InputError(message);
     }
 
@@ -59,7 +59,7 @@ class ExecCommand final : public Command {
       options.on_frame = [&recorder](const sim::SceneState& st) { recorder->Record(st); };
     }
     motion::Executor executor(scene, options);
-    const motion::ExecutionReport report = executor.Execute(state, parse.poses, SlipsOf(s, scene));
+    const motion::ExecutionReport report = executor.Execute(state, parse.poses, harness::SlipsOf(s, scene));
     std::cout << "scenario " << s.name << " (" << path.string() << "), layout seed " << seed_ << "\n" << report.Summary();
     if (report.status == motion::ExecutionStatus::kRejected) {
       std::cerr << "kecra: the pose list was rejected before anything moved (see the issues above)\n";

@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "session.hpp"
 #include "kecra/cli/app.hpp"
 #include "kecra/core/error.hpp"
 #include "kecra/perception/description.hpp"
@@ -44,7 +43,7 @@ class PerceiveCommand final : public Command {
     std::unique_ptr<sim::SceneModel> scene;
     std::unique_ptr<sim::SceneState> state_owner;
     if (!scenario_.empty()) {
-      scenario::LoadedScenario loaded = scenario::LoadScenarioWithModel(ResolveScenario(scenario_));
+      scenario::LoadedScenario loaded = scenario::LoadScenarioWithModel(scenario::FindScenario(scenario_));
       scene = std::move(loaded.model);
       state_owner = std::make_unique<sim::SceneState>(*scene);
       const auto layout = scenario::SampleLayout(loaded.scenario, *scene, seed_ >= 0 ? static_cast<std::uint64_t>(seed_) : 0);

@@ -1,42 +1,23 @@
 // `kecra trial CATEGORY|FAMILY --index N --mode M`: one trial of the Table 1 benchmark with the
-// scripted operator; prints the dialogue, the status, the steps and the fix count.
+// scripted operator, run by the trial harness; prints the dialogue, the goal's verdicts, the
+// status, the steps and the fix count.
 #include <iostream>
 
 #include "commands.hpp"
+#include "kecra/core/error.hpp"
 #include "kecra/core/stable_hash.hpp"
-#include "kecra/operators/scripted_operator.hpp"
+#include "kecra/core/units.hpp"
+#include "kecra/harness/trial.hpp"
 #include "kecra/scenario/table1.hpp"
-#include "session.hpp"
+#include "session_options.hpp"
 #include "video.hpp"
 
 namespace kecra::cli {
 namespace {
 
-// Prints every review and answer as a dialogue, then forwards to the operator it wraps.
-class Transcript final : public agent::Operator {
- public:
-  Transcript(agent::Operator& inner, std::ostream& out) : inner_(inner), out_(out) {}
-  agent::OperatorAnswer ReviewTasks(const agent::TaskReview& review) override {
-    out_ << "assistant: proposed sub-tasks (round " << review.round << "):\n" << agent::DescribeTaskList(review.tasks);
-    return Print(inner_.ReviewTasks(review));
-  }
-  agent::OperatorAnswer ReviewPoses(const agent::PoseReview& review) override {
-    out_ << "assistant: executed " << review.poses.size() << " poses (round " << review.round << ")\n";
-    if (review.execution) {
-      for (const auto& event : review.execution->events) out_ << "  world: " << event.text << "\n";
-    }
-    return Print(inner_.ReviewPoses(review));
-  }
-  std::string Describe() const override { return inner_.Describe(); }
-
- private:
-  agent::OperatorAnswer Print(agent::OperatorAnswer answer) {
-    out_ << "operator: " << (answer.approved ? "approve" : answer.correction) << "\n";
-    return answer;
-  }
-  agent::Operator& inner_;
-  std::ostream& out_;
-};
+void PrintTurn(const harness::DialogueTurn& turn) {
+  std::cout << (turn.speaker == "world" ? "  " : "") << turn.speaker << ": " << turn.text << "\n";
+}
 
 class TrialCommand final : public Command {
  public:
@@ -48,6 +29,10 @@ class TrialCommand final : public Command {
     cmd->add_option("--index", index_, "Trial index: selects family, variant and layout")->capture_default_str();
     cmd->add_option("--suite-seed", suite_seed_, "Seed of the suite (layouts, operator words)")->capture_default_str();
     cmd->add_option("--video", video_, "Record the executions to this .mp4 (PNG frames if no codec)");
+    CLI::Option* resume = cmd->add_flag(
+        "--resume", resume_, "If the checkpoint database holds this trial's thread, continue it from its last checkpoint");
+    cmd->add_flag("--restart", restart_, "If the checkpoint database holds this trial's thread, run the trial again on a new thread (label#2, ...)")
+        ->excludes(resume);
     return cmd;
   }
 
@@ -62,30 +47,44 @@ class TrialCommand final : public Command {
     if (!dir.empty()) {
       families = scenario::LoadCategory(dir, *model);
     } else {
-      families.push_back(scenario::LoadScenario(ResolveScenario(options_.scenario), *model));
+      families.push_back(scenario::LoadScenario(scenario::FindScenario(options_.scenario), *model));
     }
-    const scenario::TrialSpec spec = scenario::SelectTrial(families, index_, suite_seed_);
+    harness::TrialRequest request;
+    request.spec = scenario::SelectTrial(families, index_, suite_seed_);
+    request.operator_seed = SeedFor(suite_seed_, request.spec.label);
+    request.existing = resume_ ? harness::ExistingThread::kResume
+                               : (restart_ ? harness::ExistingThread::kRestart : harness::ExistingThread::kRefuse);
+    request.on_turn = PrintTurn;
+    auto bench = OpenWorkbench(options_, std::move(model));
+    try {
+      harness::TrialThread(bench->checkpoints(), request);
+    } catch (const InputError& e) {  // an earlier run of this trial is in the checkpoint database
+      throw InputError(std::string(e.what()) + "; pass --resume to continue it, or --restart to run the trial again on a new thread");
+    }
+    const scenario::Scenario& s = *request.spec.scenario;
+    harness::CellOptions cell = CellOptionsOf(options_);
     std::unique_ptr<Recorder> recorder;
-    motion::ExecutorOptions executor;
-    executor.on_frame = [&recorder](const sim::SceneState& state) {
-      if (recorder) recorder->Record(state);
-    };
-    const scenario::Scenario chosen = *spec.scenario;
-    auto session = OpenSession(options_, scenario::LoadedScenario{std::move(model), chosen}, spec.layout_seed, executor);
-    const scenario::Scenario& s = session->loaded.scenario;
-    if (!video_.empty()) recorder = std::make_unique<Recorder>(*session->loaded.model, video_, s.width, s.height, 30.0);
-
-    operators::ScriptedOperator scripted(*session->loaded.model, s, SeedFor(suite_seed_, spec.label));
-    scripted.SetWorld(session->world.get());
-    Transcript op(scripted, std::cout);
-    std::cout << "trial " << spec.label << " (" << s.path.string() << "), mode " << options_.mode << ", "
-              << session->chat->Describe() << ", operator " << op.Describe() << "\n"
-              << "operator: " << spec.instruction << "\n";
-    const agent::EpisodeResult result = session->agent->RunEpisode(spec.label, spec.instruction, op);
-    std::cout << "status: " << agent::EpisodeStatusName(result.status) << "\nsteps: " << result.steps
-              << "\nfixes: " << result.fixes << "\nllm calls: " << result.llm_calls << "\ndetail: " << result.detail << "\n";
+    if (!video_.empty()) {
+      recorder = std::make_unique<Recorder>(bench->scene(), video_, s.width, s.height, 30.0);
+      cell.executor.on_frame = [&recorder](const sim::SceneState& state) { recorder->Record(state); };
+    }
+    std::cout << "trial " << request.spec.label << " (" << s.path.string() << "), mode " << options_.mode << ", "
+              << bench->chat().Describe() << "\n";
+    const harness::TrialResult r = harness::RunTrial(*bench, request, cell);
+    std::cout << "scripted operator: " << r.operator_description << "\n";
+    if (r.thread_id != r.label) std::cout << "thread: " << r.thread_id << "\n";
+    std::cout << "perception: " << r.perception.true_positives << " of " << r.perception.objects.size()
+              << " objects located, " << r.perception.false_positives << " false detections, mean error "
+              << Cm(r.perception.mean_position_error_m) << " cm\n";
+    std::cout << "goal:\n";
+    for (const auto& verdict : r.verdicts) {
+      std::cout << "  [" << (verdict.holds ? "ok" : "FAIL") << "] " << verdict.predicate << ": " << verdict.reason << "\n";
+    }
+    std::cout << "status: " << harness::TrialStatusName(r.status) << "\nsteps: " << r.steps << "\nfixes: " << r.fixes
+              << "\nllm calls: " << r.llm_calls << " (" << r.prompt_tokens << " prompt + " << r.completion_tokens
+              << " completion tokens)\ndetail: " << r.detail << "\n";
     if (recorder) std::cout << "video: " << recorder->count() << " frames to " << recorder->destination() << "\n";
-    return result.status == agent::EpisodeStatus::kSuccess ? 0 : 1;
+    return r.status == harness::TrialStatus::kSuccess ? 0 : 1;
   }
 
  private:
@@ -93,6 +92,8 @@ class TrialCommand final : public Command {
   int index_ = 0;
   std::uint64_t suite_seed_ = 2025;
   std::string video_;
+  bool resume_ = false;
+  bool restart_ = false;
 };
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <sqlite3.h>
 
+#include "kecra/core/enum_names.hpp"
 #include "kecra/core/error.hpp"
 
 namespace kecra::graph {
@@ -136,23 +137,22 @@ std::string DumpColumn(const nlohmann::json& value, const char* column, const Ne
 
 }  // namespace
 
-const char* CheckpointStatusName(CheckpointStatus status) {
-  switch (status) {
-    case CheckpointStatus::kPending: return "pending";
-    case CheckpointStatus::kInterrupted: return "interrupted";
-    case CheckpointStatus::kEnded: return "ended";
-    case CheckpointStatus::kStepCap: return "step_cap";
-  }
-  return "pending";
-}
+namespace {
+
+constexpr EnumName<CheckpointStatus> kCheckpointStatusNames[] = {{CheckpointStatus::kPending, "pending"},
+                                                                 {CheckpointStatus::kInterrupted, "interrupted"},
+                                                                 {CheckpointStatus::kEnded, "ended"},
+                                                                 {CheckpointStatus::kStepCap, "step_cap"}};
+static_assert(IsCompleteTable(kCheckpointStatusNames));
+
+}  // namespace
+
+const char* CheckpointStatusName(CheckpointStatus status) { return NameOf(kCheckpointStatusNames, status); }
 
 CheckpointStatus ParseCheckpointStatus(std::string_view text) {
-  if (text == "pending") return CheckpointStatus::kPending;
-  if (text == "interrupted") return CheckpointStatus::kInterrupted;
-  if (text == "ended") return CheckpointStatus::kEnded;
-  if (text == "step_cap") return CheckpointStatus::kStepCap;
-  throw InputError("unknown checkpoint status '" + std::string(text) +
-                   "' (expected pending, interrupted, ended or step_cap)");
+  if (const auto status = ValueOf(kCheckpointStatusNames, text)) return *status;
+  throw InputError("unknown checkpoint status '" + std::string(text) + "' (expected " +
+                   NameList(kCheckpointStatusNames) + ")");
 }
 
 Checkpointer::Checkpointer(const std::filesystem::path& path) : path_(path) {

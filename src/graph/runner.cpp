@@ -1,5 +1,7 @@
 #include "kecra/graph/runner.hpp"
 
+#include "kecra/core/enum_names.hpp"
+
 #include "kecra/core/error.hpp"
 
 namespace kecra::graph {
@@ -23,12 +25,10 @@ RunStatus RunStatusOf(CheckpointStatus status) {
 }  // namespace
 
 const char* RunStatusName(RunStatus status) {
-  switch (status) {
-    case RunStatus::kInterrupted: return "interrupted";
-    case RunStatus::kEnded: return "ended";
-    case RunStatus::kStepCap: return "step_cap";
-  }
-  return "ended";
+  static constexpr EnumName<RunStatus> kNames[] = {
+      {RunStatus::kInterrupted, "interrupted"}, {RunStatus::kEnded, "ended"}, {RunStatus::kStepCap, "step_cap"}};
+  static_assert(IsCompleteTable(kNames));
+  return NameOf(kNames, status);
 }
 
 Runner::Runner(const StateGraph& graph, Checkpointer& checkpointer, WorldSnapshotter* snapshotter,
@@ -46,7 +46,7 @@ RunOutcome Runner::Start(const std::string& thread_id, nlohmann::json initial_st
   }
   if (checkpointer_.HasThread(thread_id)) {
     throw InputError("thread '" + thread_id + "' already has checkpoints in " + checkpointer_.path().string() +
-                     "; continue it (Resume, ResumeFrom, Continue) or start another thread id");
+                     "; continue, rewind or recover that thread, or start another thread id");
   }
   NewCheckpoint root;
   root.thread_id = thread_id;

@@ -3,25 +3,32 @@
 #include <cmath>
 #include <string>
 
+#include "kecra/core/enum_names.hpp"
 #include "kecra/core/error.hpp"
 
 namespace kecra::llm {
 
-const char* RoleName(Role role) {
-  switch (role) {
-    case Role::kSystem: return "system";
-    case Role::kUser: return "user";
-    case Role::kAssistant: return "assistant";
-  }
-  return "user";
-}
+namespace {
+
+constexpr EnumName<Role> kRoleNames[] = {{Role::kSystem, "system"}, {Role::kUser, "user"}, {Role::kAssistant, "assistant"}};
+static_assert(IsCompleteTable(kRoleNames));
+
+}  // namespace
+
+const char* RoleName(Role role) { return NameOf(kRoleNames, role); }
 
 Role ParseRole(std::string_view name) {
-  if (name == "system") return Role::kSystem;
-  if (name == "user") return Role::kUser;
-  if (name == "assistant") return Role::kAssistant;
-  throw InputError("unknown chat role '" + std::string(name) +
-                   "' (expected system, user or assistant)");
+  if (const auto role = ValueOf(kRoleNames, name)) return *role;
+  throw InputError("unknown chat role '" + std::string(name) + "' (expected " + NameList(kRoleNames) + ")");
+}
+
+void to_json(nlohmann::json& j, const ChatMessage& message) {
+  j = {{"role", RoleName(message.role)}, {"content", message.content}};
+}
+
+void from_json(const nlohmann::json& j, ChatMessage& message) {
+  message.role = ParseRole(j.at("role").get<std::string>());
+  message.content = j.at("content").get<std::string>();
 }
 
 ResponseFormat ResponseFormat::JsonObject() {

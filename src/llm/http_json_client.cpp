@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "kecra/core/log.hpp"
+#include "kecra/core/text.hpp"
 #include "kecra/llm/llm_error.hpp"
 
 namespace kecra::llm::detail {
@@ -23,18 +24,6 @@ void InitCurlOnce() {
 std::size_t AppendBody(char* data, std::size_t size, std::size_t count, void* user) {
   static_cast<std::string*>(user)->append(data, size * count);
   return size * count;
-}
-
-std::string Lower(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
-}
-
-std::string Trim(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos) return "";
-  const auto last = text.find_last_not_of(" \t\r\n");
-  return text.substr(first, last - first + 1);
 }
 
 // Reads retry-after-ms and Retry-After from the answer's headers.

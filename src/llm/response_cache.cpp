@@ -4,6 +4,7 @@
 
 #include <chrono>
 
+#include "kecra/core/enum_names.hpp"
 #include "kecra/core/error.hpp"
 #include "kecra/llm/llm_error.hpp"
 #include "kecra/llm/request_json.hpp"
@@ -81,21 +82,22 @@ void RequireCache(const ResponseCache* cache, CacheMode mode, const char* who) {
 
 }  // namespace
 
-const char* CacheModeName(CacheMode mode) {
-  switch (mode) {
-    case CacheMode::kOff: return "off";
-    case CacheMode::kReadWrite: return "read-write";
-    case CacheMode::kReplay: return "replay";
-  }
-  return "off";
-}
+namespace {
+
+constexpr EnumName<CacheMode> kCacheModeNames[] = {
+    {CacheMode::kOff, "off"}, {CacheMode::kReadWrite, "read-write"}, {CacheMode::kReplay, "replay"}};
+static_assert(IsCompleteTable(kCacheModeNames));
+// Other spellings people use for the same modes.
+constexpr EnumName<CacheMode> kCacheModeAliases[] = {{CacheMode::kReadWrite, "rw"}, {CacheMode::kReplay, "replay-only"}};
+
+}  // namespace
+
+const char* CacheModeName(CacheMode mode) { return NameOf(kCacheModeNames, mode); }
 
 CacheMode ParseCacheMode(std::string_view text) {
-  if (text == "off") return CacheMode::kOff;
-  if (text == "read-write" || text == "rw") return CacheMode::kReadWrite;
-  if (text == "replay" || text == "replay-only") return CacheMode::kReplay;
-  throw InputError("unknown cache mode '" + std::string(text) +
-                   "' (expected off, read-write or replay)");
+  if (const auto mode = ValueOf(kCacheModeNames, text)) return *mode;
+  if (const auto mode = ValueOf(kCacheModeAliases, text)) return *mode;
+  throw InputError("unknown cache mode '" + std::string(text) + "' (expected " + NameList(kCacheModeNames) + ")");
 }
 
 std::unique_ptr<ResponseCache> ResponseCache::Open(const std::filesystem::path& path) {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "kecra/core/error.hpp"
+#include "kecra/core/units.hpp"
 #include "kecra/motion/grasp.hpp"
 
 namespace kecra::motion {
@@ -21,30 +22,49 @@ constexpr double kMinimumBaseDistance = 0.15;  // m from the shoulder: inside th
 
 double SmoothStep(double s) { return s * s * (3.0 - 2.0 * s); }
 
-std::string Cm(double metres) {
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(1);
-  out << metres * 100 << " cm";
-  return out.str();
-}
-
 }  // namespace
 
-const char* ExecutionStatusName(ExecutionStatus status) {
-  switch (status) {
-    case ExecutionStatus::kCompleted: return "completed";
-    case ExecutionStatus::kRejected: return "rejected";
-    case ExecutionStatus::kTrackingFailure: return "tracking failure";
-    case ExecutionStatus::kSimulationError: return "simulation error";
-  }
-  return "unknown";
+const char* ExecutionStatusName(ExecutionStatus status) { return NameOf(kExecutionStatusNames, status); }
+
+void to_json(nlohmann::json& j, const ExecutionEvent& event) {
+  j = {{"t", event.time}, {"pose", event.pose_index}, {"text", event.text}};
+}
+
+void from_json(const nlohmann::json& j, ExecutionEvent& event) {
+  event.time = j.at("t").get<double>();
+  event.pose_index = j.at("pose").get<int>();
+  event.text = j.at("text").get<std::string>();
+}
+
+void to_json(nlohmann::json& j, const ExecutionReport& report) {
+  j = {{"status", ExecutionStatusName(report.status)},
+       {"issues", report.issues},
+       {"events", report.events},
+       {"dropped_objects", report.dropped_objects},
+       {"sim_seconds", report.sim_seconds},
+       {"wall_seconds", report.wall_seconds},
+       {"step_wall_seconds", report.step_wall_seconds},
+       {"steps", report.steps}};
+}
+
+void from_json(const nlohmann::json& j, ExecutionReport& report) {
+  const std::string status = j.at("status").get<std::string>();
+  const auto parsed = ValueOf(kExecutionStatusNames, status);
+  if (!parsed) throw InputError("unknown execution status '" + status + "'; expected " + NameList(kExecutionStatusNames));
+  report.status = *parsed;
+  report.issues = j.at("issues").get<std::vector<PoseIssue>>();
+  report.events = j.at("events").get<std::vector<ExecutionEvent>>();
+  report.dropped_objects = j.at("dropped_objects").get<std::vector<int>>();
+  report.sim_seconds = j.at("sim_seconds").get<double>();
+  report.wall_seconds = j.at("wall_seconds").get<double>();
+  report.step_wall_seconds = j.at("step_wall_seconds").get<double>();
+  report.steps = j.at("steps").get<long>();
 }
 
 std::string ExecutionReport::Summary() const {
   std::ostringstream out;
   out << "execution " << ExecutionStatusName(status) << " after " << sim_seconds << " s simulated\n";
-  for (const PoseIssue& issue : issues) out << "  issue: " << issue.reason << "\n";
+  for (const PoseIssue& issue : issues) out << "  issue: " << issue.Text() << "\n";
   for (const ExecutionEvent& event : events) {
     out << "  t=" << event.time << " s";
     if (event.pose_index >= 0) out << " pose " << event.pose_index;
@@ -94,7 +114,7 @@ struct Executor::Run {
     if (slip.mode == SlipEvent::Mode::kDisplace) {
       const sim::BodyPose pose = state.ObjectPose(slip.object);
       state.SetObjectPose(slip.object, pose.position + slip.offset, pose.orientation);
-      Event("perturbation: " + name + " displaced by " + Cm(slip.offset.norm()));
+      Event("perturbation: " + name + " displaced by " + Cm(slip.offset.norm()) + " cm");
       return;
     }
     sim::ArmSide arm = sim::ArmSide::kRight;
@@ -178,10 +198,7 @@ struct Executor::Run {
         ik = executor.ik_.Solve(arm, waypoint, q_command[a]);
         if (!ik.ok()) {
           report.status = ExecutionStatus::kTrackingFailure;
-          report.issues.push_back({pose_index, "pose " + std::to_string(pose_index) + ": the " + sim::ArmName(arm) +
-                                                   " arm cannot follow the straight path at " +
-                                                   std::to_string(static_cast<int>(100 * s)) + "% of the segment: " +
-                                                   ik.Describe()});
+          report.issues.push_back({PoseIssueKind::kTrackingFailure, pose_index, arm, 0, {s}, ik.Describe()});
           return false;
         }
       }
@@ -222,7 +239,7 @@ struct Executor::Run {
       Tick();
     }
     Event(std::string("the ") + sim::ArmName(arm) + " arm did not settle within " +
-          std::to_string(options().settle_timeout) + " s (TCP " + Cm(error) + " from its target)");
+          std::to_string(options().settle_timeout) + " s (TCP " + Cm(error) + " cm from its target)");
   }
 
   // Opens or closes the gripper and waits until the fingers stop (or grip).
@@ -259,13 +276,13 @@ Executor::Executor(const sim::SceneModel& scene, ExecutorOptions options)
 std::vector<PoseIssue> Executor::Validate(const sim::SceneState& state, const std::vector<Pose>& poses) const {
   std::vector<PoseIssue> issues;
   std::array<JointVector, 2> q{state.ArmTarget(sim::ArmSide::kRight), state.ArmTarget(sim::ArmSide::kLeft)};
-  if (poses.empty()) issues.push_back({-1, "the pose list is empty"});
+  if (poses.empty()) issues.push_back({PoseIssueKind::kEmptyList, -1, std::nullopt, 0, {}, ""});
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const Pose& pose = poses[i];
-    const std::string label = "pose " + std::to_string(i) + " (" + sim::ArmName(pose.arm) + " arm)";
+    const int index = static_cast<int>(i);
     const int a = static_cast<int>(pose.arm);
     if (!pose.position.allFinite() || !pose.rpy.allFinite()) {
-      issues.push_back({static_cast<int>(i), label + ": values must be finite numbers"});
+      issues.push_back({PoseIssueKind::kNonFinitePose, index, pose.arm, 0, {}, ""});
       continue;
     }
     if (pose.IsReady()) {
@@ -275,26 +292,22 @@ std::vector<PoseIssue> Executor::Validate(const sim::SceneState& state, const st
     const Vec3 world = scene_.arm(pose.arm).world_from_base * pose.position;
     const double lowest = scene_.table_top_z() + options_.table_clearance;
     if (world.z() < lowest) {
-      issues.push_back({static_cast<int>(i), label + ": z = " + std::to_string(pose.position.z()) +
-                                                 " m puts the TCP " + Cm(lowest - world.z()) +
-                                                 " below the lowest allowed height (table top + " +
-                                                 Cm(options_.table_clearance) + ")"});
+      issues.push_back({PoseIssueKind::kBelowTable, index, pose.arm, 0,
+                        {pose.position.z(), lowest - world.z(), options_.table_clearance}, ""});
       continue;
     }
     const double reach = ik_.DistanceFromShoulder(pose.arm, pose.position);
     if (reach > ArmIk::kReach || reach < kMinimumBaseDistance) {
-      issues.push_back({static_cast<int>(i), label + ": (" + std::to_string(pose.position.x()) + ", " +
-                                                 std::to_string(pose.position.y()) + ", " +
-                                                 std::to_string(pose.position.z()) + ") is outside the arm's workspace: " +
-                                                 Cm(reach) + " from the shoulder, workspace " + Cm(kMinimumBaseDistance) +
-                                                 " to " + Cm(ArmIk::kReach)});
+      issues.push_back({PoseIssueKind::kOutsideWorkspace, index, pose.arm, 0,
+                        {pose.position.x(), pose.position.y(), pose.position.z(), reach, kMinimumBaseDistance, ArmIk::kReach},
+                        ""});
       continue;
     }
     IkOptions ik_options;
     ik_options.seed = 1000 + i;
     const IkResult ik = ik_.Solve(pose.arm, pose.TargetInBase(), q[a], ik_options);
     if (!ik.ok()) {
-      issues.push_back({static_cast<int>(i), label + ": no inverse-kinematics solution within joint limits: " + ik.Describe()});
+      issues.push_back({PoseIssueKind::kNoIkSolution, index, pose.arm, 0, {}, ik.Describe()});
       continue;
     }
     q[a] = ik.q;
@@ -326,7 +339,7 @@ ExecutionReport Executor::Execute(sim::SceneState& state, const std::vector<Pose
     }
   } catch (const SimulationError& e) {
     run.report.status = ExecutionStatus::kSimulationError;
-    run.report.issues.push_back({run.pose_index, e.what()});
+    run.report.issues.push_back({PoseIssueKind::kSimulation, run.pose_index, std::nullopt, 0, {}, e.what()});
   }
   run.report.sim_seconds = state.time() - sim_start;
   run.report.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <vector>
 
+#include "kecra/core/units.hpp"
+
 namespace kecra::motion {
 namespace {
 
@@ -40,7 +42,7 @@ std::string IkResult::Describe() const {
   std::ostringstream out;
   out.precision(3);
   out << IkStatusName(status) << " (residual " << position_error * 100 << " cm, "
-      << orientation_error * 180 / M_PI << " deg after " << iterations << " iterations)";
+      << Degrees(orientation_error) << " deg after " << iterations << " iterations)";
   return out.str();
 }
 
@@ -148,8 +150,8 @@ IkResult ArmIk::Solve(sim::ArmSide arm, const Transform& target, const JointVect
       for (int i = 0; i < sim::kArmJoints; ++i) {
         const int j = info.joints[i];
         // Restarts stay within ±π of the seed (most of the ±2π range repeats itself).
-        std::uniform_real_distribution<double> around(std::max(m->jnt_range[2 * j], seed_q[i] - M_PI),
-                                                      std::min(m->jnt_range[2 * j + 1], seed_q[i] + M_PI));
+        std::uniform_real_distribution<double> around(std::max(m->jnt_range[2 * j], seed_q[i] - kPi),
+                                                      std::min(m->jnt_range[2 * j + 1], seed_q[i] + kPi));
         start[i] = around(rng);
       }
     }

@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "kecra/core/stable_hash.hpp"
+#include "kecra/core/text.hpp"
+#include "kecra/core/units.hpp"
 #include "kecra/scenario/predicates.hpp"
 #include "kecra/scenario/table1.hpp"
 
@@ -15,19 +17,7 @@ namespace kecra::operators {
 namespace {
 
 using scenario::PredicateKind;
-
-constexpr double kPi = 3.14159265358979323846;
-
-std::string Lower(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
-}
-
-std::string Cm(double metres) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(1) << metres * 100.0;
-  return out.str();
-}
+using vocab::Arm;
 
 // Replaces every "{key}" of a template with its value.
 std::string Fill(std::string text, const std::map<std::string, std::string>& values) {
@@ -64,16 +54,6 @@ std::string MeaningPhrase(PredicateKind kind) {
     default: return "on top of it";
   }
 }
-
-std::optional<PredicateKind> RelationKind(const std::string& relation) {
-  for (PredicateKind k : {PredicateKind::kOnTop, PredicateKind::kLeftOf, PredicateKind::kRightOf, PredicateKind::kInFrontOf,
-                          PredicateKind::kBehind, PredicateKind::kAt}) {
-    if (relation == scenario::PredicateKindName(k)) return k;
-  }
-  return std::nullopt;
-}
-
-std::string Other(const std::string& arm) { return arm == "left" ? "right" : "left"; }
 
 // Where an object is relative to where it should be, in the operator's words ("2.5 cm towards the
 // arms and 1.0 cm to the right"); `offset` is actual − wanted, world, m.
@@ -131,38 +111,9 @@ const std::map<TaskProblemKind, std::vector<std::string>>& TaskTemplates() {
 
 }  // namespace
 
-const char* TaskProblemKindName(TaskProblemKind kind) {
-  switch (kind) {
-    case TaskProblemKind::kEmptyPlan: return "empty plan";
-    case TaskProblemKind::kUnknownObject: return "unknown object";
-    case TaskProblemKind::kUnreachable: return "unreachable";
-    case TaskProblemKind::kMissingHandover: return "missing handover";
-    case TaskProblemKind::kNotHeld: return "not held";
-    case TaskProblemKind::kPreference: return "preference";
-    case TaskProblemKind::kWrongRelation: return "wrong relation";
-    case TaskProblemKind::kWrongReference: return "wrong reference";
-    case TaskProblemKind::kWrongObject: return "wrong object";
-    case TaskProblemKind::kMissingStep: return "missing step";
-  }
-  return "?";
-}
+const char* TaskProblemKindName(TaskProblemKind kind) { return NameOf(kTaskProblemKindNames, kind); }
 
-const char* PoseProblemKindName(PoseProblemKind kind) {
-  switch (kind) {
-    case PoseProblemKind::kNoWorld: return "no world";
-    case PoseProblemKind::kDropped: return "dropped";
-    case PoseProblemKind::kOffTable: return "off table";
-    case PoseProblemKind::kMissedOnTop: return "missed on top";
-    case PoseProblemKind::kWrongSide: return "wrong side";
-    case PoseProblemKind::kTooClose: return "too close";
-    case PoseProblemKind::kTooFar: return "too far";
-    case PoseProblemKind::kOffLine: return "off line";
-    case PoseProblemKind::kTipped: return "tipped";
-    case PoseProblemKind::kNotOnTable: return "not on table";
-    case PoseProblemKind::kMissedPoint: return "missed point";
-  }
-  return "?";
-}
+const char* PoseProblemKindName(PoseProblemKind kind) { return NameOf(kPoseProblemKindNames, kind); }
 
 ScriptedOperator::ScriptedOperator(const sim::SceneModel& scene, const scenario::Scenario& scenario, std::uint64_t seed)
     : scene_(scene), scenario_(scenario), seed_(seed), rng_(SeedFor(seed, "operator/" + scenario.name)) {}
@@ -175,8 +126,8 @@ const std::string& ScriptedOperator::Pick(const std::vector<std::string>& templa
   return templates[static_cast<std::size_t>(rng_() % templates.size())];
 }
 
-Vec3 ScriptedOperator::SeenPosition(int object) const {
-  if (world_ != nullptr) return world_->ObjectPose(object).position;
+Vec3 ScriptedOperator::SeenPosition(int object, const sim::SceneState* world) const {
+  if (world != nullptr) return world->ObjectPose(object).position;
   const std::string& name = scene_.objects()[static_cast<std::size_t>(object)].name;
   for (const scenario::Placement& p : scenario::DefaultLayout(scenario_, scene_)) {
     if (p.object == name) return p.position;
@@ -184,11 +135,11 @@ Vec3 ScriptedOperator::SeenPosition(int object) const {
   return scenario::KeyframePosition(scene_, object);
 }
 
-std::vector<TaskProblem> ScriptedOperator::CheckTasks(const std::vector<agent::SubTask>& tasks,
-                                                      const std::string& instruction) const {
+std::vector<TaskProblem> ScriptedOperator::CheckTasks(const std::vector<vocab::SubTask>& tasks, const std::string& instruction,
+                                                      const sim::SceneState* world) const {
   std::vector<TaskProblem> problems;
   if (tasks.empty()) {
-    problems.push_back({TaskProblemKind::kEmptyPlan, -1, "", "", "", "", PredicateKind::kOnTop, ""});
+    problems.push_back({TaskProblemKind::kEmptyPlan, -1, "", Arm::kRight, "", "", PredicateKind::kOnTop, ""});
     return problems;
   }
   const auto display = [&](const std::string& body) {
@@ -197,12 +148,14 @@ std::vector<TaskProblem> ScriptedOperator::CheckTasks(const std::vector<agent::S
   };
   // Symbolic state: where each object is (world, m) and which arm holds it.
   std::map<int, Vec3> position;
-  std::map<int, std::string> holder;
-  for (std::size_t i = 0; i < scene_.objects().size(); ++i) position[static_cast<int>(i)] = SeenPosition(static_cast<int>(i));
-  const auto side = [](const Vec3& p) -> std::string {
+  std::map<int, Arm> holder;
+  for (std::size_t i = 0; i < scene_.objects().size(); ++i) {
+    position[static_cast<int>(i)] = SeenPosition(static_cast<int>(i), world);
+  }
+  const auto side = [](const Vec3& p) -> Arm {
     const auto arm = scenario::ReachingArm(p.x(), p.y());
-    if (arm) return sim::ArmName(*arm);
-    return p.y() >= 0 ? "left" : "right";
+    if (arm) return *arm;
+    return p.y() >= 0 ? Arm::kLeft : Arm::kRight;
   };
   const double distance = scenario_.preferences.next_to_distance;
   struct Placed {
@@ -215,7 +168,7 @@ std::vector<TaskProblem> ScriptedOperator::CheckTasks(const std::vector<agent::S
   const auto find = [&](const std::string& name) { return scene_.FindObject(Lower(name)); };
 
   for (std::size_t n = 0; n < tasks.size(); ++n) {
-    const agent::SubTask& t = tasks[n];
+    const vocab::SubTask& t = tasks[n];
     const int task = static_cast<int>(n);
     const auto object = find(t.object);
     if (!object) {
@@ -235,7 +188,7 @@ std::vector<TaskProblem> ScriptedOperator::CheckTasks(const std::vector<agent::S
     };
     const auto place = [&]() {
       if (!t.relation || !t.reference) return;
-      const auto kind = RelationKind(*t.relation);
+      const std::optional<PredicateKind> kind = scenario::KindOf(*t.relation);
       const auto ref = find(*t.reference);
       Vec3 target = position[*object];
       if (ref && kind && *kind == PredicateKind::kOnTop) {
@@ -245,7 +198,7 @@ std::vector<TaskProblem> ScriptedOperator::CheckTasks(const std::vector<agent::S
       }
       if (ref && side(target) != t.arm) {
         TaskProblem p{TaskProblemKind::kMissingHandover, task, name, t.arm, display(scene_.objects()[static_cast<std::size_t>(*ref)].name),
-                      *t.relation, kind.value_or(PredicateKind::kOnTop), ""};
+                      vocab::RelationName(*t.relation), *kind, ""};
         problems.push_back(p);
       }
       position[*object] = target;
@@ -253,10 +206,10 @@ std::vector<TaskProblem> ScriptedOperator::CheckTasks(const std::vector<agent::S
       placed.push_back({task, *object, kind, ref ? scene_.objects()[static_cast<std::size_t>(*ref)].name : *t.reference});
     };
     switch (t.action) {
-      case agent::Action::kPick:
+      case vocab::Action::kPick:
         if (!held_by_arm) pick();
         break;
-      case agent::Action::kHandover:
+      case vocab::Action::kHandover:
         if (!held_by_arm) {
           if (holder.count(*object)) {
             problems.push_back({TaskProblemKind::kNotHeld, task, name, t.arm, "", "handover", PredicateKind::kOnTop, ""});
@@ -264,9 +217,9 @@ std::vector<TaskProblem> ScriptedOperator::CheckTasks(const std::vector<agent::S
           }
           if (!pick()) break;
         }
-        holder[*object] = Other(t.arm);
+        holder[*object] = vocab::OtherArm(t.arm);
         break;
-      case agent::Action::kPlace:
+      case vocab::Action::kPlace:
         if (!held_by_arm) {
           if (holder.count(*object)) {
             problems.push_back({TaskProblemKind::kNotHeld, task, name, t.arm, "", "place", PredicateKind::kOnTop, ""});
@@ -276,14 +229,14 @@ std::vector<TaskProblem> ScriptedOperator::CheckTasks(const std::vector<agent::S
         }
         place();
         break;
-      case agent::Action::kMove:
+      case vocab::Action::kMove:
         if (!held_by_arm && !pick()) break;
         place();
         break;
-      case agent::Action::kRelease:
+      case vocab::Action::kRelease:
         for (auto it = holder.begin(); it != holder.end();) it = it->second == t.arm ? holder.erase(it) : std::next(it);
         break;
-      case agent::Action::kReady:
+      case vocab::Action::kReady:
         break;
     }
   }
@@ -293,7 +246,7 @@ std::vector<TaskProblem> ScriptedOperator::CheckTasks(const std::vector<agent::S
   std::size_t cursor = 0;
   for (const scenario::Predicate& want : scenario::RequiredRelations(scenario_)) {
     const auto object = scene_.FindObject(want.objects[0]);
-    if (world_ != nullptr && scenario_.steps.empty() && scenario::EvaluatePredicate(want, scene_, *world_).holds) continue;
+    if (world != nullptr && scenario_.steps.empty() && scenario::EvaluatePredicate(want, scene_, *world).holds) continue;
     const std::string name = display(want.objects[0]);
     const std::string reference = display(want.reference);
     auto it = std::find_if(placed.begin() + static_cast<long>(std::min(cursor, placed.size())), placed.end(),
@@ -304,16 +257,16 @@ std::vector<TaskProblem> ScriptedOperator::CheckTasks(const std::vector<agent::S
         return p.reference == want.reference && p.relation == want.kind;
       });
       if (other != placed.end()) {
-        problems.push_back({TaskProblemKind::kWrongObject, other->task, name, "", reference,
+        problems.push_back({TaskProblemKind::kWrongObject, other->task, name, Arm::kRight, reference,
                             display(scene_.objects()[static_cast<std::size_t>(other->object)].name), want.kind, ""});
       } else {
-        problems.push_back({TaskProblemKind::kMissingStep, -1, name, "", reference, "", want.kind, ""});
+        problems.push_back({TaskProblemKind::kMissingStep, -1, name, Arm::kRight, reference, "", want.kind, ""});
       }
       continue;
     }
     cursor = static_cast<std::size_t>(it - placed.begin()) + 1;
     if (it->reference != want.reference) {
-      problems.push_back({TaskProblemKind::kWrongReference, it->task, name, "", reference, display(it->reference), want.kind, ""});
+      problems.push_back({TaskProblemKind::kWrongReference, it->task, name, Arm::kRight, reference, display(it->reference), want.kind, ""});
       continue;
     }
     if (it->relation != want.kind) {
@@ -326,7 +279,7 @@ std::vector<TaskProblem> ScriptedOperator::CheckTasks(const std::vector<agent::S
         }
       }
       const std::string got = it->relation ? RelationPhrase(*it->relation) + std::string(" it") : std::string("there");
-      problems.push_back({word.empty() ? TaskProblemKind::kWrongRelation : TaskProblemKind::kPreference, it->task, name, "",
+      problems.push_back({word.empty() ? TaskProblemKind::kWrongRelation : TaskProblemKind::kPreference, it->task, name, Arm::kRight,
                           reference, got, want.kind, word});
     }
   }
@@ -346,8 +299,8 @@ std::vector<TaskProblem> ScriptedOperator::CheckTasks(const std::vector<agent::S
 std::string ScriptedOperator::Say(const TaskProblem& p) {
   std::map<std::string, std::string> values = {
       {"object", p.object},
-      {"arm", p.arm},
-      {"other", Other(p.arm)},
+      {"arm", vocab::ArmName(p.arm)},
+      {"other", vocab::ArmName(vocab::OtherArm(p.arm))},
       {"reference", p.reference},
       {"got", p.got},
       {"want", RelationPhrase(p.want)},
@@ -381,10 +334,10 @@ std::string ScriptedOperator::Say(const TaskProblem& p) {
   return Fill(Pick(TaskTemplates().at(p.kind)), values);
 }
 
-agent::OperatorAnswer ScriptedOperator::ReviewTasks(const agent::TaskReview& review) {
-  last_task_problems_ = CheckTasks(review.tasks, review.instruction);
-  if (last_task_problems_.empty()) return agent::OperatorAnswer::Approve();
-  return agent::OperatorAnswer::Correct(Say(last_task_problems_.front()));
+dialogue::OperatorAnswer ScriptedOperator::ReviewTasks(const dialogue::TaskReview& review) {
+  last_task_problems_ = CheckTasks(review.tasks, review.instruction, review.world);
+  if (last_task_problems_.empty()) return dialogue::OperatorAnswer::Approve();
+  return dialogue::OperatorAnswer::Correct(Say(last_task_problems_.front()));
 }
 
 std::vector<PoseProblem> ScriptedOperator::CheckResult(const sim::SceneState& world, const motion::ExecutionReport* execution) {
@@ -528,7 +481,7 @@ std::vector<PoseProblem> ScriptedOperator::CheckResult(const sim::SceneState& wo
       case PredicateKind::kUpright: {
         problem.kind = PoseProblemKind::kTipped;
         const Vec3 z = world.ObjectPose(*scene_.FindObject(p.objects[0])).orientation * Vec3::UnitZ();
-        problem.distance = std::acos(std::clamp(z.z(), -1.0, 1.0)) * 180.0 / kPi;
+        problem.distance = Degrees(std::acos(std::clamp(z.z(), -1.0, 1.0)));
         std::ostringstream deg;
         deg << std::fixed << std::setprecision(0) << problem.distance;
         problem.text = Fill(Pick({"the {o} tipped over ({deg} degrees); stand it up.", "the {o} is lying on its side now, {deg} degrees off upright."}),
@@ -546,15 +499,15 @@ std::vector<PoseProblem> ScriptedOperator::CheckResult(const sim::SceneState& wo
   return out;
 }
 
-agent::OperatorAnswer ScriptedOperator::ReviewPoses(const agent::PoseReview& review) {
+dialogue::OperatorAnswer ScriptedOperator::ReviewPoses(const dialogue::PoseReview& review) {
   last_pose_problems_.clear();
   if (review.world == nullptr) {
     last_pose_problems_.push_back({PoseProblemKind::kNoWorld, "", "", 0.0, Vec3::Zero(), "I can't see the table; show me the result."});
-    return agent::OperatorAnswer::Correct(last_pose_problems_.front().text);
+    return dialogue::OperatorAnswer::Correct(last_pose_problems_.front().text);
   }
-  last_pose_problems_ = CheckResult(*review.world, review.execution);
-  if (last_pose_problems_.empty()) return agent::OperatorAnswer::Approve();
-  return agent::OperatorAnswer::Correct(last_pose_problems_.front().text);
+  last_pose_problems_ = CheckResult(*review.world, &review.execution);
+  if (last_pose_problems_.empty()) return dialogue::OperatorAnswer::Approve();
+  return dialogue::OperatorAnswer::Correct(last_pose_problems_.front().text);
 }
 
 }  // namespace kecra::operators

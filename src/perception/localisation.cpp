@@ -4,10 +4,11 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "kecra/core/units.hpp"
+
 namespace kecra::perception {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kTopPercentile = 0.97;
 constexpr double kBottomPercentile = 0.01;
 constexpr double kLitPercentile = 0.7;    // colour from the brightest 30 % of the mask (the lit top face)
@@ -116,7 +117,7 @@ std::vector<CandidateMeasurement> MeasureCandidates(const render::Frame& frame,
     // Pixel centres stop inside the object's outline; widen by a fraction of a pixel (measured).
     const double widen_mm = kWidenPixels * footprints[i].pixel_m * 1000.0;
     double a = rect.size.width + widen_mm, b = rect.size.height + widen_mm;
-    double angle = rect.angle * kPi / 180.0;  // direction of the `width` side
+    double angle = Radians(rect.angle);  // direction of the `width` side
     if (b > a) {
       std::swap(a, b);
       angle += kPi / 2.0;

@@ -6,11 +6,10 @@
 
 #include "kecra/core/error.hpp"
 #include "kecra/core/log.hpp"
+#include "kecra/core/units.hpp"
 
 namespace kecra::perception {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 double MillisecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -9,12 +9,12 @@
 #include <sstream>
 
 #include "kecra/core/log.hpp"
+#include "kecra/core/units.hpp"
 
 namespace kecra::perception {
 namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxRansacSamples = 4000;
 
 // Least-squares plane through points (centroid + smallest principal axis), normal pointing up.
@@ -99,7 +99,7 @@ SegmentationResult SegmentFrame(const render::Frame& frame, const SegmentationOp
     if (seen++ % stride == 0) samples.push_back(point_at(static_cast<int>(idx)));
   }
   std::mt19937_64 rng(o.seed);
-  const double min_up = std::cos(o.max_table_tilt_deg * kPi / 180.0);
+  const double min_up = std::cos(Radians(o.max_table_tilt_deg));
   TablePlane best;
   int best_count = 0;
   for (int it = 0; it < o.ransac_iterations; ++it) {
@@ -162,7 +162,7 @@ SegmentationResult SegmentFrame(const render::Frame& frame, const SegmentationOp
   best.inlier_pixels = inliers;
   best.rms_m = inliers > 0 ? std::sqrt(sq / inliers) : 0.0;
   const double fraction = static_cast<double>(inliers) / static_cast<double>(valid_count);
-  if (fraction < o.min_table_fraction || std::acos(std::min(1.0, best.normal.z())) > o.max_table_tilt_deg * kPi / 180.0) {
+  if (fraction < o.min_table_fraction || std::acos(std::min(1.0, best.normal.z())) > Radians(o.max_table_tilt_deg)) {
     std::ostringstream msg;
     msg << "no table in view: the best horizontal plane holds " << inliers << " pixels (" << fraction * 100
         << " % of the depth returns, need " << o.min_table_fraction * 100 << " %)";

@@ -6,20 +6,10 @@
 #include <map>
 #include <sstream>
 
+#include "kecra/core/text.hpp"
+
 namespace kecra::planner {
 namespace {
-
-std::string Trim(std::string_view s) {
-  std::size_t a = 0, b = s.size();
-  while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
-  while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
-  return std::string(s.substr(a, b - a));
-}
-
-std::string Lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 std::vector<std::string> Lines(std::string_view text) {
   std::vector<std::string> out;

@@ -18,8 +18,8 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-constexpr double kPi = 3.1416;           // as the system prompt writes it
-constexpr double kHalfPi = 1.5708;
+constexpr double kPromptPi = 3.1416;     // π as the system prompt writes it (4 decimals)
+constexpr double kPromptHalfPi = 1.5708;
 constexpr double kShoulderZ = 0.1625;    // m, shoulder height in each arm's base frame
 constexpr double kApproach = 0.10;       // m above a grasp or place point
 constexpr double kLift = 0.12;           // m above the grasp point after closing
@@ -524,21 +524,21 @@ class Planner {
       const auto o = position_.find(u.object);
       if (o == position_.end()) continue;  // nothing known to pick
       const Point start = o->second;
-      const double yaw = u.handover ? kHalfPi : 0.0;
+      const double yaw = u.handover ? kPromptHalfPi : 0.0;
       // Pick: above (centre z + 0.10) open, down and close, lift to centre z + 0.12.
       const Point s = InArm(start, u.pick_arm);
-      pose(up(s, kApproach), 0, kPi, yaw, u.pick_arm, 0);
-      pose(s, 0, kPi, yaw, u.pick_arm, 1);
-      pose(up(s, kLift), 0, kPi, yaw, u.pick_arm, 1);
+      pose(up(s, kApproach), 0, kPromptPi, yaw, u.pick_arm, 0);
+      pose(s, 0, kPromptPi, yaw, u.pick_arm, 1);
+      pose(up(s, kLift), 0, kPromptPi, yaw, u.pick_arm, 1);
       if (u.handover) {
         const Point hg = InArm(kHandoverRight, u.pick_arm), hr = InArm(kHandoverRight, u.place_arm);
-        pose(hg, -kHalfPi, 0, kHalfPi, u.pick_arm, 1);
-        pose(up(hr, kApproach), 0, kPi, 0, u.place_arm, 0);
-        pose(hr, 0, kPi, 0, u.place_arm, 1);
-        pose(hg, -kHalfPi, 0, kHalfPi, u.pick_arm, 0);
-        pose(Point{hg.x + kApproach, hg.y, hg.z}, -kHalfPi, 0, kHalfPi, u.pick_arm, 0);
+        pose(hg, -kPromptHalfPi, 0, kPromptHalfPi, u.pick_arm, 1);
+        pose(up(hr, kApproach), 0, kPromptPi, 0, u.place_arm, 0);
+        pose(hr, 0, kPromptPi, 0, u.place_arm, 1);
+        pose(hg, -kPromptHalfPi, 0, kPromptHalfPi, u.pick_arm, 0);
+        pose(Point{hg.x + kApproach, hg.y, hg.z}, -kPromptHalfPi, 0, kPromptHalfPi, u.pick_arm, 0);
         ready(u.pick_arm, 0);
-        pose(up(hr, kApproach), 0, kPi, 0, u.place_arm, 1);
+        pose(up(hr, kApproach), 0, kPromptPi, 0, u.place_arm, 1);
       }
       if (u.kind != StepKind::kMove) continue;
       const auto r = position_.find(u.reference);
@@ -557,10 +557,10 @@ class Planner {
       }
       // Place: above (target + 0.10) closed, down, open, up by 0.10, ready.
       const Point t = InArm(target, u.place_arm);
-      pose(up(t, kApproach), 0, kPi, 0, u.place_arm, 1);
-      pose(t, 0, kPi, 0, u.place_arm, 1);
-      pose(t, 0, kPi, 0, u.place_arm, 0);
-      pose(up(t, kApproach), 0, kPi, 0, u.place_arm, 0);
+      pose(up(t, kApproach), 0, kPromptPi, 0, u.place_arm, 1);
+      pose(t, 0, kPromptPi, 0, u.place_arm, 1);
+      pose(t, 0, kPromptPi, 0, u.place_arm, 0);
+      pose(up(t, kApproach), 0, kPromptPi, 0, u.place_arm, 0);
       ready(u.place_arm, 0);
     }
     if (out.poses.empty()) {

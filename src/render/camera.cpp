@@ -2,13 +2,15 @@
 
 #include <cmath>
 
+#include "kecra/core/units.hpp"
+
 namespace kecra::render {
 
 CameraModel CameraModel::FromFovy(double fovy_deg, int width, int height) {
   CameraModel cam;
   cam.width = width;
   cam.height = height;
-  cam.fy = 0.5 * height / std::tan(0.5 * fovy_deg * M_PI / 180.0);
+  cam.fy = 0.5 * height / std::tan(0.5 * Radians(fovy_deg));
   cam.fx = cam.fy;
   cam.cx = 0.5 * width;
   cam.cy = 0.5 * height;

@@ -6,23 +6,10 @@
 #include <sstream>
 
 #include "kecra/core/error.hpp"
+#include "kecra/core/units.hpp"
 
 namespace kecra::scenario {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-std::string Cm(double metres) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(1) << metres * 100.0;
-  return out.str();
-}
-
-std::string Deg(double radians) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(1) << radians * 180.0 / kPi;
-  return out.str();
-}
 
 // An object's world pose and vertical half extent (from its shape and current tilt), m.
 struct Solid {

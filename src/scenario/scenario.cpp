@@ -16,31 +16,16 @@
 #include "kecra/core/error.hpp"
 #include "kecra/core/paths.hpp"
 #include "kecra/core/stable_hash.hpp"
+#include "kecra/core/text.hpp"
+#include "kecra/core/units.hpp"
 
 namespace kecra::scenario {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-std::string Join(const std::vector<std::string>& items) {
-  std::string out;
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    if (i > 0) out += ", ";
-    out += items[i];
-  }
-  return out;
-}
 
 std::string Display(const std::string& body_name) {
   std::string out = body_name;
   std::replace(out.begin(), out.end(), '_', ' ');
   return out;
-}
-
-std::string Cm(double metres) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(1) << metres * 100.0;
-  return out.str();
 }
 
 // What a YAML node is, for messages: its text if scalar, else its kind.
@@ -261,11 +246,9 @@ void CheckDistinct(const Reader& r, const YAML::Node& at, const std::string& con
 Predicate ParsePredicate(const Reader& r, const YAML::Node& item, int index, const sim::SceneModel& scene,
                          const std::string& list_name = "goal") {
   const std::string where = list_name + "[" + std::to_string(index) + "]";
-  static const std::vector<std::string> kKinds = {"on_top", "left_of", "right_of", "in_front_of", "behind",
-                                                  "at", "stacked", "upright", "on_table"};
   if (!item.IsMap() || item.size() != 1) {
     r.Fail(item, where + " is " + (item.IsMap() ? "a map of " + std::to_string(item.size()) + " keys" : Shown(item)),
-           "a one-key map such as '- on_top: {object: red_cube, reference: blue_cube}' with the key one of " + Join(kKinds));
+           "a one-key map such as '- on_top: {object: red_cube, reference: blue_cube}' with the key one of " + NameList(kPredicateKindNames, ", "));
   }
   const auto kv = *item.begin();
   const std::string kind = r.String(kv.first, where);
@@ -293,20 +276,15 @@ Predicate ParsePredicate(const Reader& r, const YAML::Node& item, int index, con
     p.vertical_tolerance = opt("vertical_tolerance", p.tolerance);
   } else if (kind == "left_of" || kind == "right_of" || kind == "in_front_of" || kind == "behind") {
     r.CheckKeys(body, context, {"object", "reference", "frame", "min", "max", "lateral_tolerance"});
-    p.kind = kind == "left_of" ? PredicateKind::kLeftOf
-             : kind == "right_of" ? PredicateKind::kRightOf
-             : kind == "in_front_of" ? PredicateKind::kInFrontOf
-                                     : PredicateKind::kBehind;
+    p.kind = *ValueOf(kPredicateKindNames, kind);
     p.objects = {object()};
     p.reference = reference();
     CheckDistinct(r, body, context, p.objects[0], p.reference);
     if (const YAML::Node frame = body["frame"]) {
       const std::string f = r.String(frame, context + ".frame");
-      if (f == "world") p.frame = Frame::kWorld;
-      else if (f == "left_arm") p.frame = Frame::kLeftArm;
-      else if (f == "right_arm") p.frame = Frame::kRightArm;
-      else if (f == "camera") p.frame = Frame::kCamera;
-      else r.Fail(frame, "unknown frame '" + f + "' in " + context, "one of world, left_arm, right_arm, camera");
+      const auto parsed = ValueOf(kFrameNames, f);
+      if (!parsed) r.Fail(frame, "unknown frame '" + f + "' in " + context, "one of " + NameList(kFrameNames, ", "));
+      p.frame = *parsed;
     }
     p.min = opt("min", 0.0);
     p.max = opt("max", std::numeric_limits<double>::infinity());
@@ -345,14 +323,14 @@ Predicate ParsePredicate(const Reader& r, const YAML::Node& item, int index, con
     p.objects = {object()};
     const double deg = opt("tolerance_deg", 10.0);
     if (deg > 180.0) r.Fail(body["tolerance_deg"], context + ".tolerance_deg is " + body["tolerance_deg"].Scalar(), "degrees in [0, 180]");
-    p.tolerance = deg * kPi / 180.0;
+    p.tolerance = Radians(deg);
   } else if (kind == "on_table") {
     r.CheckKeys(body, context, {"object", "tolerance"});
     p.kind = PredicateKind::kOnTable;
     p.objects = {object()};
     p.tolerance = opt("tolerance", 0.01);
   } else {
-    r.Fail(kv.first, "unknown predicate '" + kind + "' in " + where, "one of " + Join(kKinds));
+    r.Fail(kv.first, "unknown predicate '" + kind + "' in " + where, "one of " + NameList(kPredicateKindNames, ", "));
   }
   return p;
 }
@@ -380,9 +358,9 @@ Perturbation ParsePerturbation(const Reader& r, const YAML::Node& item, int inde
   }
   if (const YAML::Node mode = body["mode"]) {
     const std::string m = r.String(mode, context + ".mode");
-    if (m == "loosen") p.mode = SlipMode::kLoosen;
-    else if (m == "displace") p.mode = SlipMode::kDisplace;
-    else r.Fail(mode, "unknown slip mode '" + m + "' in " + context, "loosen or displace");
+    const auto parsed = ValueOf(kSlipModeNames, m);
+    if (!parsed) r.Fail(mode, "unknown slip mode '" + m + "' in " + context, NameList(kSlipModeNames));
+    p.mode = *parsed;
   }
   if (p.mode == SlipMode::kLoosen) {
     if (body["offset"]) r.Fail(body["offset"], context + ".offset given for mode loosen", "offset only with mode displace");
@@ -573,22 +551,6 @@ void CheckReachable(const Reader& r, const std::vector<Predicate>& goal, const s
   }
 }
 
-// Lower-case words of a sentence (letters only; everything else separates words).
-std::vector<std::string> Words(const std::string& text) {
-  std::vector<std::string> out;
-  std::string word;
-  for (char c : text) {
-    if (std::isalpha(static_cast<unsigned char>(c))) {
-      word += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    } else if (!word.empty()) {
-      out.push_back(word);
-      word.clear();
-    }
-  }
-  if (!word.empty()) out.push_back(word);
-  return out;
-}
-
 // Checks that every colour word and object noun of an instruction names an object on the table.
 void CheckInstruction(const Reader& r, const YAML::Node& node, const std::string& text, const std::vector<Placement>& layout,
                       const sim::SceneModel& scene, const std::string& context) {
@@ -629,21 +591,9 @@ double Uniform(std::mt19937_64& rng, double lo, double hi) {
 
 }  // namespace
 
-const char* CategoryName(Category category) {
-  switch (category) {
-    case Category::kSingleArm: return "single_arm";
-    case Category::kCrossArm: return "cross_arm";
-    case Category::kLongHorizon: return "long_horizon";
-  }
-  return "?";
-}
+const char* CategoryName(Category category) { return NameOf(kCategoryNames, category); }
 
-std::optional<Category> ParseCategory(const std::string& name) {
-  if (name == "single_arm") return Category::kSingleArm;
-  if (name == "cross_arm") return Category::kCrossArm;
-  if (name == "long_horizon") return Category::kLongHorizon;
-  return std::nullopt;
-}
+std::optional<Category> ParseCategory(const std::string& name) { return ValueOf(kCategoryNames, name); }
 
 std::optional<PredicateKind> Preferences::Meaning(const std::string& word) const {
   if (word == "beside") return beside;
@@ -694,30 +644,9 @@ std::optional<sim::ArmSide> ReachingArm(double x, double y) {
 
 bool Zone::Contains(double x, double y) const { return x >= x_min && x <= x_max && y >= y_min && y <= y_max; }
 
-const char* PredicateKindName(PredicateKind kind) {
-  switch (kind) {
-    case PredicateKind::kOnTop: return "on_top";
-    case PredicateKind::kLeftOf: return "left_of";
-    case PredicateKind::kRightOf: return "right_of";
-    case PredicateKind::kInFrontOf: return "in_front_of";
-    case PredicateKind::kBehind: return "behind";
-    case PredicateKind::kAt: return "at";
-    case PredicateKind::kStacked: return "stacked";
-    case PredicateKind::kUpright: return "upright";
-    case PredicateKind::kOnTable: return "on_table";
-  }
-  return "?";
-}
+const char* PredicateKindName(PredicateKind kind) { return NameOf(kPredicateKindNames, kind); }
 
-const char* FrameName(Frame frame) {
-  switch (frame) {
-    case Frame::kWorld: return "world";
-    case Frame::kLeftArm: return "left_arm";
-    case Frame::kRightArm: return "right_arm";
-    case Frame::kCamera: return "camera";
-  }
-  return "?";
-}
+const char* FrameName(Frame frame) { return NameOf(kFrameNames, frame); }
 
 std::string Predicate::Describe() const {
   const std::string subject = objects.empty() ? std::string("?") : Display(objects[0]);
@@ -744,7 +673,7 @@ std::string Predicate::Describe() const {
     }
     case PredicateKind::kUpright: {
       std::ostringstream out;
-      out << subject << " upright (tolerance " << std::fixed << std::setprecision(1) << tolerance * 180.0 / kPi << " deg)";
+      out << subject << " upright (tolerance " << std::fixed << std::setprecision(1) << Degrees(tolerance) << " deg)";
       return out.str();
     }
     case PredicateKind::kOnTable:
@@ -888,6 +817,13 @@ std::filesystem::path ScenarioPath(const std::string& name) {
   std::filesystem::path file = name;
   if (file.extension() != ".yaml") file += ".yaml";
   return DataDir() / "scenarios" / file;
+}
+
+std::filesystem::path FindScenario(const std::string& path_or_name) {
+  if (std::filesystem::exists(path_or_name)) return path_or_name;
+  const std::filesystem::path named = ScenarioPath(path_or_name);
+  if (std::filesystem::exists(named)) return named;
+  throw InputError("scenario '" + path_or_name + "' not found (neither a file nor " + named.string() + ")");
 }
 
 Vec3 KeyframePosition(const sim::SceneModel& scene, int object) {

@@ -7,6 +7,7 @@
 
 #include "kecra/core/error.hpp"
 #include "kecra/core/paths.hpp"
+#include "kecra/core/units.hpp"
 #include "kecra/sim/mujoco_handlers.hpp"
 
 namespace kecra::sim {
@@ -34,8 +35,6 @@ Transform TransformFromMj(const mjtNum* pos, const mjtNum* mat) {
 constexpr std::array<int, 3> kDivergenceWarnings = {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC};
 
 }  // namespace
-
-const char* ArmName(ArmSide side) { return side == ArmSide::kLeft ? "left" : "right"; }
 
 // ---------------------------------------------------------------- SceneModel
 
@@ -101,7 +100,7 @@ void SceneModel::IndexArms() {
     arm.tcp_site = RequireId(m, mjOBJ_SITE, arm.prefix + "tcp", "site");
     // The DH chain starts rotated π about z; the arm's base frame faces +x like the world.
     const Transform body = TransformFromMj(d->xpos + 3 * arm.base_body, d->xmat + 9 * arm.base_body);
-    arm.world_from_base = body * Eigen::AngleAxisd(M_PI, Vec3::UnitZ());
+    arm.world_from_base = body * Eigen::AngleAxisd(kPi, Vec3::UnitZ());
   }
   mj_deleteData(d);
 }

@@ -1,6 +1,5 @@
-kecra_add_test(agent_tasks_test SOURCES tasks_test.cpp LIBS kecra_agent)
 add_executable(agent_crash_probe agent_crash_probe.cpp)
-target_link_libraries(agent_crash_probe PRIVATE kecra_agent kecra_options)
-kecra_add_test(agent_test SOURCES agent_test.cpp LIBS kecra_agent LABELS physics)
+target_link_libraries(agent_crash_probe PRIVATE kecra_agent kecra_operators kecra_options)
+kecra_add_test(agent_test SOURCES agent_test.cpp agent_state_test.cpp LIBS kecra_agent kecra_operators LABELS physics)
 target_compile_definitions(agent_test PRIVATE KECRA_AGENT_CRASH_PROBE="$<TARGET_FILE:agent_crash_probe>")
 add_dependencies(agent_test agent_crash_probe)

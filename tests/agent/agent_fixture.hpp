@@ -1,5 +1,6 @@
 // Test fixture: the real scene, renderer, perception and executor under the agent, with a chat
-// model that replays a scripted list of answers (each computed when it is asked for).
+// model that replays a scripted list of answers (each computed when it is asked for). The agent
+// never sees the scenario: the tests judge the physics themselves.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 #include "scripted_chat.hpp"
 #include "kecra/agent/agent.hpp"
 #include "kecra/graph/checkpointer.hpp"
+#include "kecra/operators/scripted_answers.hpp"
 
 namespace kecra::agent::testing {
 
@@ -19,9 +21,7 @@ class AgentTest : public ::testing::Test {
  protected:
   void SetUp() override {
     loaded_ = scenario::LoadScenarioWithModel(scenario::ScenarioPath("default"));
-    world_ = std::make_unique<sim::SceneState>(*loaded_.model);
-    scenario::ApplyLayout(scenario::SampleLayout(loaded_.scenario, *loaded_.model, 0), *loaded_.model, *world_);
-    world_->StepFor(0.3);
+    world_ = SettledWorld(loaded_);
     renderer_ = render::Renderer::Create(*loaded_.model, {640, 360});
     perceiver_ = perception::Perceiver::CreateDefault();
     db_path_ = std::filesystem::temp_directory_path() /
@@ -39,16 +39,16 @@ class AgentTest : public ::testing::Test {
 
   Vec3 Position(const char* name) const { return world_->ObjectPose(*loaded_.model->FindObject(name)).position; }
 
+  // An agent over the fixture's world; `store` defaults to the fixture's checkpoint database.
   std::unique_ptr<KecraAgent> MakeAgent(llm::ChatModel& chat, AgentMode mode = AgentMode::kKecra,
-                                        std::vector<motion::SlipEvent> slips = {}) {
+                                        std::vector<motion::SlipEvent> slips = {}, graph::Checkpointer* store = nullptr) {
     AgentParts parts;
     parts.scene = loaded_.model.get();
     parts.world = world_.get();
     parts.renderer = renderer_.get();
     parts.perceiver = perceiver_.get();
     parts.chat = &chat;
-    parts.checkpoints = checkpoints_.get();
-    parts.goal = &loaded_.scenario.goal;
+    parts.checkpoints = store ? store : checkpoints_.get();
     parts.slips = std::move(slips);
     AgentConfig config;
     config.mode = mode;

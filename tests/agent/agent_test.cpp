@@ -5,7 +5,11 @@
 
 #include <csignal>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <regex>
+
+#include "kecra/operators/scripted_operator.hpp"
 
 namespace kecra::agent {
 namespace {
@@ -22,9 +26,9 @@ bool OnTop(const sim::SceneState& world, const sim::SceneModel& scene, const cha
 TEST_F(AgentTest, ApproveApproveStacksRedOnBlueInFourSteps) {
   ScriptedChatModel chat({Text(testing::kRedOnBlueTasks), RedOnBluePoses()});
   auto agent = MakeAgent(chat);
-  ScriptedAnswers op({OperatorAnswer::Approve(), OperatorAnswer::Approve()});
+  operators::ScriptedAnswers op({dialogue::OperatorAnswer::Approve(), dialogue::OperatorAnswer::Approve()});
   const EpisodeResult result = agent->RunEpisode("t1", "put the red cube on the blue cube", op);
-  EXPECT_EQ(result.status, EpisodeStatus::kSuccess) << result.detail;
+  EXPECT_EQ(result.status, EpisodeStatus::kApproved) << result.detail;
   EXPECT_EQ(result.steps, 4);
   EXPECT_EQ(result.fixes, 0);
   EXPECT_EQ(result.llm_calls, 2);
@@ -33,8 +37,9 @@ TEST_F(AgentTest, ApproveApproveStacksRedOnBlueInFourSteps) {
   EXPECT_NE(chat.UserPrompt(0).find("Environment (perception: rendered RGB-D):"), std::string::npos);
   EXPECT_NE(chat.UserPrompt(0).find("- The red cube is"), std::string::npos);
   EXPECT_NE(chat.UserPrompt(0).find("put the red cube on the blue cube"), std::string::npos);
-  EXPECT_EQ(result.record["operator_answers"].size(), 2u);
-  EXPECT_EQ(result.record["executions"].size(), 1u);
+  EXPECT_EQ(result.state.answers.size(), 2u);
+  EXPECT_EQ(result.state.executions.size(), 1u);
+  EXPECT_EQ(result.state.visits.size(), 5u);  // plan, confirm, generate, execute, confirm
 }
 
 TEST_F(AgentTest, OneTaskCorrectionCostsTwoStepsAndReachesThePlanner) {
@@ -43,9 +48,9 @@ TEST_F(AgentTest, OneTaskCorrectionCostsTwoStepsAndReachesThePlanner) {
   ScriptedChatModel chat({Text(R"({"tasks": [{"action": "pick", "object": "red cube", "arm": "left"}]})"),
                           Text(testing::kRedOnBlueTasks), RedOnBluePoses()});
   auto agent = MakeAgent(chat);
-  ScriptedAnswers op({OperatorAnswer::Correct(correction), OperatorAnswer{true, approval, std::nullopt}, OperatorAnswer::Approve()});
+  operators::ScriptedAnswers op({dialogue::OperatorAnswer::Correct(correction), dialogue::OperatorAnswer{true, approval, std::nullopt}, dialogue::OperatorAnswer::Approve()});
   const EpisodeResult result = agent->RunEpisode("t2", "put the red cube on the blue cube", op);
-  EXPECT_EQ(result.status, EpisodeStatus::kSuccess) << result.detail;
+  EXPECT_EQ(result.status, EpisodeStatus::kApproved) << result.detail;
   EXPECT_EQ(result.steps, 6);
   ASSERT_EQ(chat.requests.size(), 3u);
   EXPECT_EQ(chat.UserPrompt(0).find(correction), std::string::npos);
@@ -59,9 +64,9 @@ TEST_F(AgentTest, MalformedPosesGoThroughPoseFixOnce) {
   ScriptedChatModel chat({Text(testing::kRedOnBlueTasks), Text("{\"poses\": [[0.5, 0.02, 0.1, 0, 3.14, 0, 0]]}"),
                           RedOnBluePoses()});
   auto agent = MakeAgent(chat);
-  ScriptedAnswers op({OperatorAnswer::Approve(), OperatorAnswer::Approve()});
+  operators::ScriptedAnswers op({dialogue::OperatorAnswer::Approve(), dialogue::OperatorAnswer::Approve()});
   const EpisodeResult result = agent->RunEpisode("t3", "put the red cube on the blue cube", op);
-  EXPECT_EQ(result.status, EpisodeStatus::kSuccess) << result.detail;
+  EXPECT_EQ(result.status, EpisodeStatus::kApproved) << result.detail;
   EXPECT_EQ(result.fixes, 1);
   EXPECT_EQ(result.steps, 4);
   // The fix prompt shows the model its answer and the specific error.
@@ -75,7 +80,7 @@ TEST_F(AgentTest, AlwaysMalformedEndsAsInvalidOutputAfterTheCap) {
   for (int i = 0; i < 10; ++i) answers.push_back(Text("I cannot do that."));
   ScriptedChatModel chat(answers);
   auto agent = MakeAgent(chat);
-  ScriptedAnswers op({OperatorAnswer::Approve()});
+  operators::ScriptedAnswers op({dialogue::OperatorAnswer::Approve()});
   const EpisodeResult result = agent->RunEpisode("t4", "put the red cube on the blue cube", op);
   EXPECT_EQ(result.status, EpisodeStatus::kInvalidOutput) << result.detail;
   EXPECT_EQ(result.fixes, agent->config().max_pose_fixes);
@@ -92,18 +97,17 @@ std::optional<Vec3> DescribedRedInRightFrame(const std::string& prompt) {
 }
 
 TEST_F(AgentTest, SlipIsReportedAndTheRetryPlansFromTheNewPosition) {
-  motion::SlipEvent slip;
-  slip.object = *loaded_.model->FindObject("red_cube");
-  slip.during_pose = 3;  // while carrying it toward the blue cube
   ScriptedChatModel chat({Text(testing::kRedOnBlueTasks), RedOnBluePoses(), RedOnBluePoses()});
-  auto agent = MakeAgent(chat, AgentMode::kKecra, {slip});
-  ScriptedAnswers op({OperatorAnswer::Approve(), OperatorAnswer::Correct("the red cube dropped, pick it up again"),
-                      OperatorAnswer::Approve()});
+  auto agent = MakeAgent(chat, AgentMode::kKecra, {testing::RedSlipsWhileCarried(*loaded_.model)});
+  operators::ScriptedAnswers op({dialogue::OperatorAnswer::Approve(), dialogue::OperatorAnswer::Correct("the red cube dropped, pick it up again"),
+                      dialogue::OperatorAnswer::Approve()});
   const EpisodeResult result = agent->RunEpisode("t5", "put the red cube on the blue cube", op);
-  EXPECT_EQ(result.status, EpisodeStatus::kSuccess) << result.detail;
+  EXPECT_EQ(result.status, EpisodeStatus::kApproved) << result.detail;
   EXPECT_EQ(result.steps, 6);
-  ASSERT_EQ(result.record["executions"].size(), 2u);
-  EXPECT_NE(result.record["executions"][0].dump().find("slipped"), std::string::npos);
+  ASSERT_EQ(result.state.executions.size(), 2u);
+  EXPECT_NE(result.state.executions[0].report.Summary().find("slipped"), std::string::npos);
+  EXPECT_EQ(result.state.executions[0].report.dropped_objects, std::vector<int>{*loaded_.model->FindObject("red_cube")});
+  EXPECT_TRUE(OnTop(*world_, *loaded_.model, "red_cube", "blue_cube"));
   ASSERT_EQ(chat.requests.size(), 3u);
   const std::string retry = chat.UserPrompt(2);
   EXPECT_NE(retry.find("the red cube dropped"), std::string::npos);
@@ -116,8 +120,8 @@ TEST_F(AgentTest, SlipIsReportedAndTheRetryPlansFromTheNewPosition) {
 TEST_F(AgentTest, RewindToConfirmTasksRestoresTheWorldAndBranches) {
   ScriptedChatModel chat({Text(testing::kRedOnBlueTasks), RedOnBluePoses(), Text(testing::kRedOnBlueTasks), RedOnBluePoses()});
   auto agent = MakeAgent(chat);
-  ScriptedAnswers first({OperatorAnswer::Approve(), OperatorAnswer::Approve()});
-  ASSERT_EQ(agent->RunEpisode("t6", "put the red cube on the blue cube", first).status, EpisodeStatus::kSuccess);
+  operators::ScriptedAnswers first({dialogue::OperatorAnswer::Approve(), dialogue::OperatorAnswer::Approve()});
+  ASSERT_EQ(agent->RunEpisode("t6", "put the red cube on the blue cube", first).status, EpisodeStatus::kApproved);
   ASSERT_TRUE(OnTop(*world_, *loaded_.model, "red_cube", "blue_cube"));
   std::int64_t confirm_tasks = 0;
   for (const auto& info : checkpoints_->History("t6")) {
@@ -125,10 +129,10 @@ TEST_F(AgentTest, RewindToConfirmTasksRestoresTheWorldAndBranches) {
   }
   ASSERT_GT(confirm_tasks, 0);
   const auto history_before = checkpoints_->History("t6").size();
-  ScriptedAnswers second({OperatorAnswer::Correct("use the right arm, and place it gently"), OperatorAnswer::Approve(),
-                          OperatorAnswer::Approve()});
+  operators::ScriptedAnswers second({dialogue::OperatorAnswer::Correct("use the right arm, and place it gently"), dialogue::OperatorAnswer::Approve(),
+                          dialogue::OperatorAnswer::Approve()});
   const EpisodeResult rewound = agent->RewindTo(confirm_tasks, second);
-  EXPECT_EQ(rewound.status, EpisodeStatus::kSuccess) << rewound.detail;
+  EXPECT_EQ(rewound.status, EpisodeStatus::kApproved) << rewound.detail;
   const auto history = checkpoints_->History("t6");
   EXPECT_GT(history.size(), history_before);
   // The rewound checkpoint has two children (the original branch and the new one); the new
@@ -153,9 +157,10 @@ TEST_F(AgentTest, RewindToConfirmTasksRestoresTheWorldAndBranches) {
 TEST_F(AgentTest, PromptOnlyIsOneCallAndOneStep) {
   ScriptedChatModel chat({RedOnBluePoses()});
   auto agent = MakeAgent(chat, AgentMode::kPromptOnly);
-  ScriptedAnswers op({});
+  operators::ScriptedAnswers op({});
   const EpisodeResult result = agent->RunEpisode("t7", "put the red cube on the blue cube", op);
-  EXPECT_EQ(result.status, EpisodeStatus::kSuccess) << result.detail;
+  EXPECT_EQ(result.status, EpisodeStatus::kExecuted) << result.detail;
+  EXPECT_TRUE(OnTop(*world_, *loaded_.model, "red_cube", "blue_cube"));
   EXPECT_EQ(chat.requests.size(), 1u);
   EXPECT_EQ(result.steps, 1);
   EXPECT_EQ(op.used(), 0u);
@@ -164,7 +169,7 @@ TEST_F(AgentTest, PromptOnlyIsOneCallAndOneStep) {
 TEST_F(AgentTest, EmptyInstructionAndUnknownCheckpointAreClearErrors) {
   ScriptedChatModel chat({});
   auto agent = MakeAgent(chat);
-  ScriptedAnswers op({});
+  operators::ScriptedAnswers op({});
   try {
     agent->RunEpisode("t8", "   ", op);
     FAIL() << "no exception";
@@ -190,9 +195,9 @@ TEST_F(AgentTest, EmptyInstructionAndUnknownCheckpointAreClearErrors) {
 TEST_F(AgentTest, EmptyOperatorAnswerIsAskedAgainAndCostsNoStep) {
   ScriptedChatModel chat({Text(testing::kRedOnBlueTasks), RedOnBluePoses()});
   auto agent = MakeAgent(chat);
-  ScriptedAnswers op({OperatorAnswer::Correct(""), OperatorAnswer::Approve(), OperatorAnswer::Approve()});
+  operators::ScriptedAnswers op({dialogue::OperatorAnswer::Correct(""), dialogue::OperatorAnswer::Approve(), dialogue::OperatorAnswer::Approve()});
   const EpisodeResult result = agent->RunEpisode("t9", "put the red cube on the blue cube", op);
-  EXPECT_EQ(result.status, EpisodeStatus::kSuccess) << result.detail;
+  EXPECT_EQ(result.status, EpisodeStatus::kApproved) << result.detail;
   EXPECT_EQ(result.steps, 4);
   EXPECT_EQ(op.used(), 3u);
 }
@@ -200,7 +205,7 @@ TEST_F(AgentTest, EmptyOperatorAnswerIsAskedAgainAndCostsNoStep) {
 TEST_F(AgentTest, LlmFailureEndsTheEpisodeWithTheLlmErrorStatus) {
   ScriptedChatModel chat({});
   auto agent = MakeAgent(chat);
-  ScriptedAnswers op({});
+  operators::ScriptedAnswers op({});
   const EpisodeResult result = agent->RunEpisode("t10", "put the red cube on the blue cube", op);
   EXPECT_EQ(result.status, EpisodeStatus::kLlmError);
   EXPECT_NE(result.detail.find("no more answers"), std::string::npos);
@@ -215,30 +220,108 @@ namespace {
 using testing::AgentTest;
 using testing::ScriptedChatModel;
 
-bool OnTopAfterResume(const sim::SceneState& world, const sim::SceneModel& scene) {
-  const Vec3 a = world.ObjectPose(*scene.FindObject("red_cube")).position, b = world.ObjectPose(*scene.FindObject("blue_cube")).position;
-  return (a - b).head<2>().norm() < 0.015 && std::abs(a.z() - b.z() - 0.05) < 0.005;
+// Forwards to the scripted operator and keeps what it was shown and what it said at Confirm Poses.
+class ReviewRecorder final : public dialogue::Operator {
+ public:
+  explicit ReviewRecorder(dialogue::Operator& inner) : inner_(inner) {}
+  dialogue::OperatorAnswer ReviewTasks(const dialogue::TaskReview& review) override { return inner_.ReviewTasks(review); }
+  dialogue::OperatorAnswer ReviewPoses(const dialogue::PoseReview& review) override {
+    texts.push_back(dialogue::FormatPoseReview(review));
+    dropped.push_back(review.execution.dropped_objects);
+    answers.push_back(inner_.ReviewPoses(review).correction);
+    return dialogue::OperatorAnswer{answers.back().empty(), answers.back(), std::nullopt};
+  }
+  std::string Describe() const override { return inner_.Describe(); }
+  std::vector<std::string> texts;
+  std::vector<std::vector<int>> dropped;
+  std::vector<std::string> answers;  // empty: approved
+
+ private:
+  dialogue::Operator& inner_;
+};
+
+// The first Confirm Poses review, the dropped objects, the operator's answer and the next prompt are
+// the reference run's.
+void ExpectSameFirstReview(const ReviewRecorder& seen, const ScriptedChatModel& chat, const ReviewRecorder& reference,
+                           const std::string& reference_prompt) {
+  ASSERT_FALSE(seen.texts.empty());
+  EXPECT_EQ(seen.texts[0], reference.texts[0]);
+  EXPECT_EQ(seen.dropped[0], reference.dropped[0]);
+  EXPECT_EQ(seen.answers[0], reference.answers[0]);
+  ASSERT_FALSE(chat.requests.empty());
+  EXPECT_EQ(chat.UserPrompt(0), reference_prompt);
 }
 
-TEST_F(AgentTest, CheckpointsSurviveAKilledProcessAndTheThreadResumes) {
-  checkpoints_.reset();  // the probe writes the file; this process only reads it afterwards
-  const std::string command = "exec " + std::string(KECRA_AGENT_CRASH_PROBE) + " " + db_path_.string();
+std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// The scripted operator reads the Confirm Poses review (the dropped cube, the table): the review a
+// killed-and-resumed thread shows, and the one a rewind to that checkpoint shows, must be the
+// uninterrupted run's, and so must the operator's answer and the next prompt.
+TEST_F(AgentTest, TheConfirmPosesReviewIsTheSameAfterAKillAndAfterARewind) {
+  const std::vector<motion::SlipEvent> slip = {testing::RedSlipsWhileCarried(*loaded_.model)};
+  const int red = *loaded_.model->FindObject("red_cube");
+  // 1. Uninterrupted.
+  ScriptedChatModel chat({Text(testing::kRedOnBlueTasks), RedOnBluePoses(), RedOnBluePoses()});
+  auto agent = MakeAgent(chat, AgentMode::kKecra, slip);
+  operators::ScriptedOperator scripted(*loaded_.model, loaded_.scenario, testing::kReviewOperatorSeed);
+  ReviewRecorder uninterrupted(scripted);
+  const EpisodeResult result = agent->RunEpisode("crash", "put the red cube on the blue cube", uninterrupted);
+  ASSERT_EQ(result.status, EpisodeStatus::kApproved) << result.detail;
+  ASSERT_GE(uninterrupted.texts.size(), 2u);
+  EXPECT_EQ(uninterrupted.dropped[0], std::vector<int>{red});
+  EXPECT_NE(uninterrupted.texts[0].find("Dropped: red cube"), std::string::npos) << uninterrupted.texts[0];
+  EXPECT_NE(uninterrupted.answers[0].find("red cube"), std::string::npos) << uninterrupted.answers[0];
+  EXPECT_EQ(scripted.last_pose_problems().size(), 0u);  // the retry was approved
+  ASSERT_EQ(chat.requests.size(), 3u);
+  const std::string next_prompt = chat.UserPrompt(2);
+  EXPECT_NE(next_prompt.find(uninterrupted.answers[0]), std::string::npos);
+
+  // 2. Killed at Confirm Poses (another process, another database), then resumed by a fresh agent
+  // over a world reset to the ready pose: the world and the report come back from the checkpoint.
+  const std::filesystem::path crash_db = db_path_.string() + ".crash.db";
+  const std::filesystem::path seen_file = db_path_.string() + ".review.txt";
+  std::filesystem::remove(crash_db);
+  const std::string command = "exec " + std::string(KECRA_AGENT_CRASH_PROBE) + " " + crash_db.string() + " " + seen_file.string();
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "status " << status;
-  checkpoints_ = std::make_unique<graph::Checkpointer>(db_path_);
-  const auto history = checkpoints_->History("crash");
-  ASSERT_FALSE(history.empty());
-  EXPECT_EQ(history.back().node, "confirm_poses");
-  EXPECT_EQ(history.back().status, graph::CheckpointStatus::kInterrupted);
-  // A fresh agent (new process state, fresh world) resumes the thread from its last checkpoint.
-  ScriptedChatModel chat({});
-  auto agent = MakeAgent(chat);
+  EXPECT_EQ(ReadFile(seen_file), uninterrupted.texts[0]);
+  {
+    graph::Checkpointer store(crash_db);
+    const auto history = store.History("crash");
+    ASSERT_FALSE(history.empty());
+    EXPECT_EQ(history.back().node, "confirm_poses");
+    EXPECT_EQ(history.back().status, graph::CheckpointStatus::kInterrupted);
+    world_->ResetToReady();
+    ScriptedChatModel resumed_chat({RedOnBluePoses()});
+    auto resumed_agent = MakeAgent(resumed_chat, AgentMode::kKecra, slip, &store);
+    operators::ScriptedOperator resumed_op(*loaded_.model, loaded_.scenario, testing::kReviewOperatorSeed);
+    ReviewRecorder resumed(resumed_op);
+    const EpisodeResult finished = resumed_agent->ResumeThread("crash", resumed);
+    EXPECT_EQ(finished.status, EpisodeStatus::kApproved) << finished.detail;
+    ExpectSameFirstReview(resumed, resumed_chat, uninterrupted, next_prompt);
+    EXPECT_EQ(finished.steps, result.steps);
+  }
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(crash_db.string() + suffix);
+  std::filesystem::remove(seen_file);
+
+  // 3. Rewind the finished thread to its first Confirm Poses checkpoint.
+  std::int64_t confirm_poses = 0;
+  for (const auto& info : checkpoints_->History("crash")) {
+    if (confirm_poses == 0 && info.node == "confirm_poses" && info.status == graph::CheckpointStatus::kInterrupted) {
+      confirm_poses = info.checkpoint_id;
+    }
+  }
+  ASSERT_GT(confirm_poses, 0);
   world_->ResetToReady();
-  ScriptedAnswers op({OperatorAnswer::Approve()});
-  const EpisodeResult result = agent->ResumeThread("crash", op);
-  EXPECT_EQ(result.status, EpisodeStatus::kSuccess) << result.detail;
-  EXPECT_EQ(result.steps, 4);
-  EXPECT_TRUE(OnTopAfterResume(*world_, *loaded_.model));  // the world came back from the snapshot
+  ScriptedChatModel rewind_chat({RedOnBluePoses()});
+  auto rewind_agent = MakeAgent(rewind_chat, AgentMode::kKecra, slip);
+  operators::ScriptedOperator rewind_op(*loaded_.model, loaded_.scenario, testing::kReviewOperatorSeed);
+  ReviewRecorder rewound(rewind_op);
+  EXPECT_EQ(rewind_agent->RewindTo(confirm_poses, rewound).status, EpisodeStatus::kApproved);
+  ExpectSameFirstReview(rewound, rewind_chat, uninterrupted, next_prompt);
 }
 
 }  // namespace
@@ -246,7 +329,7 @@ TEST_F(AgentTest, CheckpointsSurviveAKilledProcessAndTheThreadResumes) {
 
 #include <sstream>
 
-#include "kecra/agent/terminal_operator.hpp"
+#include "kecra/operators/terminal_operator.hpp"
 
 namespace kecra::agent {
 namespace {
@@ -259,17 +342,17 @@ TEST_F(AgentTest, TerminalOperatorCorrectsRewindsAndApproves) {
   // after Plan Tasks, the interrupt), answer it differently, then approve twice.
   std::istringstream in("\nplease use the right arm\nhistory\nrewind 999\nrewind 3\nuse the right arm, gently\napprove\nyes\n");
   std::ostringstream out;
-  TerminalOperator op(in, out, checkpoints_.get());
+  operators::TerminalOperator op(in, out, checkpoints_.get());
   const EpisodeResult result = agent->RunEpisode("term", "put the red cube on the blue cube", op);
-  EXPECT_EQ(result.status, EpisodeStatus::kSuccess) << result.detail << out.str();
+  EXPECT_EQ(result.status, EpisodeStatus::kApproved) << result.detail << out.str();
   EXPECT_NE(out.str().find("Proposed sub-tasks:"), std::string::npos);
   EXPECT_NE(out.str().find("checkpoint 3 (parent 2): confirm_tasks, interrupted"), std::string::npos) << out.str();
   EXPECT_NE(out.str().find("note: checkpoint 999 does not exist"), std::string::npos) << out.str();
   EXPECT_NE(chat.UserPrompt(2).find("use the right arm, gently"), std::string::npos);
   EXPECT_EQ(chat.UserPrompt(2).find("please use the right arm\""), std::string::npos);  // the other branch's words
   std::istringstream ended("");
-  TerminalOperator quitter(ended, out, nullptr);
-  EXPECT_THROW(agent->RunEpisode("term2", "put the red cube on the blue cube", quitter), OperatorQuit);
+  operators::TerminalOperator quitter(ended, out, nullptr);
+  EXPECT_THROW(agent->RunEpisode("term2", "put the red cube on the blue cube", quitter), operators::OperatorQuit);
 }
 
 }  // namespace

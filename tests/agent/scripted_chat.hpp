@@ -1,15 +1,19 @@
 // Test helper: a chat model that replays a scripted list of answers (each computed when asked).
 #pragma once
 
+#include <cstdint>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "../motion/plan_helpers.hpp"
 #include "kecra/llm/chat_model.hpp"
 #include "kecra/llm/llm_error.hpp"
+#include "kecra/motion/executor.hpp"
 #include "kecra/motion/pose.hpp"
+#include "kecra/scenario/scenario.hpp"
 
 namespace kecra::agent::testing {
 
@@ -37,6 +41,25 @@ class ScriptedChatModel final : public llm::ChatModel {
  private:
   std::deque<Answer> answers_;
 };
+
+// The default scenario's layout (seed 0), settled for 0.3 s: the world every agent test starts from.
+inline std::unique_ptr<sim::SceneState> SettledWorld(const scenario::LoadedScenario& loaded) {
+  auto world = std::make_unique<sim::SceneState>(*loaded.model);
+  scenario::ApplyLayout(scenario::SampleLayout(loaded.scenario, *loaded.model, 0), *loaded.model, *world);
+  world->StepFor(0.3);
+  return world;
+}
+
+// A slip of the red cube from the right gripper while it is carried toward the blue cube (pose 3).
+inline motion::SlipEvent RedSlipsWhileCarried(const sim::SceneModel& scene) {
+  motion::SlipEvent slip;
+  slip.object = *scene.FindObject("red_cube");
+  slip.during_pose = 3;
+  return slip;
+}
+
+// The seed of the scripted operator that reads the reviews in the resume and rewind tests.
+inline constexpr std::uint64_t kReviewOperatorSeed = 17;
 
 inline Answer Text(std::string text) {
   return [text](const llm::ChatRequest&) { return text; };

@@ -174,3 +174,70 @@ TEST(CliPerceiveTest, PerceivesAScenariosLayoutWithItsObjects) {
 
 }  // namespace
 }  // namespace kecra
+
+namespace kecra {
+namespace {
+
+std::string Field(const std::string& output, const std::string& name) {
+  const auto at = output.find("\n" + name + ": ");
+  if (at == std::string::npos) return "";
+  const auto start = at + name.size() + 3;
+  return output.substr(start, output.find('\n', start) - start);
+}
+
+TEST(CliTrialTest, ImagesGoToTheFolderAndAnEarlierThreadIsRefusedResumedOrRestarted) {
+  const fs::path dir = TempDir() / "trial";
+  fs::create_directories(dir);
+  const std::string common = "trial single_arm --index 2 --checkpoints " + (dir / "c.db").string();
+  const auto first = RunKecra(common + " --images " + (dir / "imgs").string());
+  ASSERT_NE(first.status, 2) << first.output;
+  const std::string status = Field(first.output, "status");
+  ASSERT_FALSE(status.empty()) << first.output;
+  int images = 0;
+  for (const auto& entry : fs::directory_iterator(dir / "imgs")) {
+    const std::string name = entry.path().filename().string();
+    images += name.rfind("single_arm_", 0) == 0 && name.find("_confirm_tasks_0.png") != std::string::npos;
+  }
+  EXPECT_EQ(images, 1) << first.output;
+  // The same trial again on the same database: refused, with the choice named.
+  const auto again = RunKecra(common);
+  EXPECT_EQ(again.status, 2) << again.output;
+  EXPECT_EQ(CountLines(again.output), 1) << again.output;
+  EXPECT_NE(again.output.find("already has a thread"), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find("--resume"), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find("--restart"), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find("last checkpoint"), std::string::npos) << again.output;
+  const auto resumed = RunKecra(common + " --resume");
+  EXPECT_EQ(resumed.status, first.status) << resumed.output;
+  EXPECT_EQ(Field(resumed.output, "status"), status) << resumed.output;
+  EXPECT_EQ(Field(resumed.output, "steps"), Field(first.output, "steps")) << resumed.output;
+  const auto restarted = RunKecra(common + " --restart");
+  EXPECT_EQ(Field(restarted.output, "status"), status) << restarted.output;
+  EXPECT_NE(restarted.output.find("\nthread: single_arm/"), std::string::npos) << restarted.output;
+  EXPECT_NE(restarted.output.find("#2\n"), std::string::npos) << restarted.output;
+  EXPECT_EQ(RunKecra(common + " --resume --restart").status, 2);
+  fs::remove_all(dir);
+}
+
+TEST(CliTrialTest, ReplayOnlyAnswersFromTheCacheWithoutABackend) {
+  const fs::path dir = TempDir() / "replay";
+  fs::create_directories(dir);
+  const std::string cache = (dir / "cache.db").string();
+  const auto recorded = RunKecra("trial cross_arm --index 1 --cache " + cache);
+  ASSERT_NE(recorded.status, 2) << recorded.output;
+  const auto replayed = RunKecra("trial cross_arm --index 1 --cache " + cache + " --cache-mode replay-only");
+  EXPECT_EQ(replayed.status, recorded.status) << replayed.output;
+  EXPECT_EQ(Field(replayed.output, "status"), Field(recorded.output, "status")) << replayed.output;
+  EXPECT_EQ(Field(replayed.output, "steps"), Field(recorded.output, "steps")) << replayed.output;
+  EXPECT_NE(replayed.output.find("replay"), std::string::npos) << replayed.output;
+  // Replaying for a server that is not there needs no key and no server: a miss is an LLM error.
+  const auto missing = RunKecra("trial cross_arm --index 1 --llm openai --cache " + (dir / "empty.db").string() +
+                                " --cache-mode replay-only");
+  EXPECT_EQ(missing.status, 1) << missing.output;
+  EXPECT_EQ(Field(missing.output, "status"), "llm_error") << missing.output;
+  EXPECT_EQ(missing.output.find("OPENAI_API_KEY"), std::string::npos) << missing.output;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace kecra

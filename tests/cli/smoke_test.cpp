@@ -24,7 +24,7 @@ TEST_P(SmokeTrialTest, RunsToAFinalStatus) {
   const auto result = RunKecra(std::string("trial ") + category + " --index 0 --mode " + mode);
   std::smatch status;
   ASSERT_TRUE(std::regex_search(result.output, status,
-                                std::regex("status: (success|goal_not_met|step_cap|invalid_output|llm_error|simulation_error)")))
+                                std::regex("status: (success|goal_not_met|step_cap|invalid_output|llm_error|simulation_error|crash)")))
       << result.output;
   EXPECT_EQ(result.status, status[1] == "success" ? 0 : 1) << result.output;
   EXPECT_NE(result.output.find("operator: "), std::string::npos) << result.output;  // the instruction at least

@@ -10,14 +10,14 @@ namespace {
 
 bool HasIssue(const std::vector<PoseIssue>& issues, int index, const std::string& text) {
   for (const auto& issue : issues) {
-    if (issue.index == index && issue.reason.find(text) != std::string::npos) return true;
+    if (issue.index == index && issue.Text().find(text) != std::string::npos) return true;
   }
   return false;
 }
 
 std::string Dump(const std::vector<PoseIssue>& issues) {
   std::string out;
-  for (const auto& issue : issues) out += issue.reason + "\n";
+  for (const auto& issue : issues) out += issue.Text() + "\n";
   return out;
 }
 

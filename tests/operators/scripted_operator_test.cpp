@@ -13,8 +13,8 @@
 namespace kecra::operators {
 namespace {
 
-using agent::Action;
-using agent::SubTask;
+using vocab::Action;
+using vocab::SubTask;
 
 const sim::SceneModel& Scene() {
   static const std::unique_ptr<sim::SceneModel> scene = sim::SceneModel::LoadDefault();
@@ -37,8 +37,8 @@ SubTask T(Action action, const std::string& object, const std::string& arm, cons
   SubTask t;
   t.action = action;
   t.object = object;
-  t.arm = arm;
-  if (!relation.empty()) t.relation = relation;
+  t.arm = *vocab::ParseArm(arm);
+  if (!relation.empty()) t.relation = *vocab::ParseRelation(relation);
   if (!reference.empty()) t.reference = reference;
   return t;
 }
@@ -57,10 +57,13 @@ struct World {
   sim::SceneState state;
 };
 
-agent::OperatorAnswer Review(ScriptedOperator& op, const scenario::Scenario& s, const std::vector<SubTask>& tasks, int variant = 0) {
-  agent::TaskReview review;
+// Shows `tasks` to the operator at Confirm Tasks with the table `world` (null: the default layout).
+dialogue::OperatorAnswer Review(ScriptedOperator& op, const scenario::Scenario& s, const sim::SceneState* world,
+                                const std::vector<SubTask>& tasks, int variant = 0) {
+  dialogue::TaskReview review;
   review.instruction = s.instructions[static_cast<std::size_t>(variant)];
   review.tasks = tasks;
+  review.world = world;
   return op.ReviewTasks(review);
 }
 
@@ -71,17 +74,15 @@ TEST(ScriptedOperatorTest, ApprovesACorrectPlanInEachCategory) {
     const auto& s = Family(scenario::Category::kSingleArm, "red_on_blue");
     World w(s);
     ScriptedOperator op(Scene(), s, 1);
-    op.SetWorld(&w.state);
-    const auto a = Review(op, s, {T(Action::kPick, "red cube", "right"), T(Action::kPlace, "red cube", "right", "on_top", "blue cube")});
+    const auto a = Review(op, s, &w.state, {T(Action::kPick, "red cube", "right"), T(Action::kPlace, "red cube", "right", "on_top", "blue cube")});
     EXPECT_TRUE(a.approved) << a.correction;
-    EXPECT_TRUE(Review(op, s, {T(Action::kMove, "red cube", "right", "on_top", "blue cube")}).approved);
+    EXPECT_TRUE(Review(op, s, &w.state, {T(Action::kMove, "red cube", "right", "on_top", "blue cube")}).approved);
   }
   {
     const auto& s = Family(scenario::Category::kCrossArm, "red_on_purple");
     World w(s);
     ScriptedOperator op(Scene(), s, 1);
-    op.SetWorld(&w.state);
-    const auto a = Review(op, s, {T(Action::kPick, "red cube", "right"), T(Action::kHandover, "red cube", "right"),
+    const auto a = Review(op, s, &w.state, {T(Action::kPick, "red cube", "right"), T(Action::kHandover, "red cube", "right"),
                                   T(Action::kPlace, "red cube", "left", "on_top", "purple cube"), T(Action::kReady, "red cube", "left")});
     EXPECT_TRUE(a.approved) << a.correction;
   }
@@ -89,8 +90,7 @@ TEST(ScriptedOperatorTest, ApprovesACorrectPlanInEachCategory) {
     const auto& s = Family(scenario::Category::kLongHorizon, "green_on_blue_then_left_of_purple");
     World w(s);
     ScriptedOperator op(Scene(), s, 1);
-    op.SetWorld(&w.state);
-    const auto a = Review(op, s, {T(Action::kPick, "green cube", "left"), T(Action::kHandover, "green cube", "left"),
+    const auto a = Review(op, s, &w.state, {T(Action::kPick, "green cube", "left"), T(Action::kHandover, "green cube", "left"),
                                   T(Action::kPlace, "green cube", "right", "on_top", "blue cube"),
                                   T(Action::kPick, "green cube", "right"), T(Action::kHandover, "green cube", "right"),
                                   T(Action::kPlace, "green cube", "left", "left_of", "purple cube")});
@@ -99,7 +99,7 @@ TEST(ScriptedOperatorTest, ApprovesACorrectPlanInEachCategory) {
   {
     const auto& s = Family(scenario::Category::kLongHorizon, "red_on_blue_then_green_on_red");
     ScriptedOperator op(Scene(), s, 1);  // no world: the default layout decides the reach
-    const auto a = Review(op, s, {T(Action::kMove, "red cube", "right", "on_top", "blue cube"),
+    const auto a = Review(op, s, nullptr, {T(Action::kMove, "red cube", "right", "on_top", "blue cube"),
                                   T(Action::kPick, "green cube", "left"), T(Action::kHandover, "green cube", "left"),
                                   T(Action::kPlace, "green cube", "right", "on_top", "red cube")});
     EXPECT_TRUE(a.approved) << a.correction;
@@ -112,21 +112,20 @@ TEST(ScriptedOperatorTest, CorrectsBesideAgainstItsPreference) {
   ScriptedOperator op(Scene(), s, 3);
   int variant = 0;
   while (!Has(s.instructions[static_cast<std::size_t>(variant)], "beside")) ++variant;
-  const auto wrong = Review(op, s, {T(Action::kMove, "red cube", "right", "right_of", "blue cube")}, variant);
+  const auto wrong = Review(op, s, nullptr, {T(Action::kMove, "red cube", "right", "right_of", "blue cube")}, variant);
   ASSERT_FALSE(wrong.approved);
   EXPECT_EQ(op.last_task_problems().front().kind, TaskProblemKind::kPreference);
   EXPECT_TRUE(Has(wrong.correction, "\"beside\"")) << wrong.correction;
   EXPECT_TRUE(Has(wrong.correction, "on its left")) << wrong.correction;
   std::cout << "beside: " << wrong.correction << "\n";
-  EXPECT_TRUE(Review(op, s, {T(Action::kMove, "red cube", "right", "left_of", "blue cube")}, variant).approved);
+  EXPECT_TRUE(Review(op, s, nullptr, {T(Action::kMove, "red cube", "right", "left_of", "blue cube")}, variant).approved);
 }
 
 TEST(ScriptedOperatorTest, CorrectsTheRightArmReachingAcross) {
   const auto& s = Family(scenario::Category::kSingleArm, "green_on_purple");
   World w(s);
   ScriptedOperator op(Scene(), s, 5);
-  op.SetWorld(&w.state);
-  const auto a = Review(op, s, {T(Action::kPick, "green cube", "right"), T(Action::kPlace, "green cube", "right", "on_top", "purple cube")});
+  const auto a = Review(op, s, &w.state, {T(Action::kPick, "green cube", "right"), T(Action::kPlace, "green cube", "right", "on_top", "purple cube")});
   ASSERT_FALSE(a.approved);
   EXPECT_EQ(op.last_task_problems().front().kind, TaskProblemKind::kUnreachable);
   EXPECT_TRUE(Has(a.correction, "right arm")) << a.correction;
@@ -134,7 +133,7 @@ TEST(ScriptedOperatorTest, CorrectsTheRightArmReachingAcross) {
   std::cout << "reach: " << a.correction << "\n";
   // Reach follows the table as it is: with green moved to the right side, the right arm may take it.
   w.Put("green_cube", Vec3(0.60, -0.30, w.At("green_cube").z()));
-  const auto b = Review(op, s, {T(Action::kPick, "green cube", "right"), T(Action::kPlace, "green cube", "right", "on_top", "purple cube")});
+  const auto b = Review(op, s, &w.state, {T(Action::kPick, "green cube", "right"), T(Action::kPlace, "green cube", "right", "on_top", "purple cube")});
   ASSERT_FALSE(b.approved);
   EXPECT_EQ(op.last_task_problems().front().kind, TaskProblemKind::kMissingHandover) << b.correction;
 }
@@ -143,8 +142,7 @@ TEST(ScriptedOperatorTest, CorrectsACrossArmPlanWithoutHandover) {
   const auto& s = Family(scenario::Category::kCrossArm, "red_on_purple");
   World w(s);
   ScriptedOperator op(Scene(), s, 9);
-  op.SetWorld(&w.state);
-  const auto a = Review(op, s, {T(Action::kPick, "red cube", "right"), T(Action::kPlace, "red cube", "right", "on_top", "purple cube")});
+  const auto a = Review(op, s, &w.state, {T(Action::kPick, "red cube", "right"), T(Action::kPlace, "red cube", "right", "on_top", "purple cube")});
   ASSERT_FALSE(a.approved);
   EXPECT_EQ(op.last_task_problems().front().kind, TaskProblemKind::kMissingHandover);
   EXPECT_TRUE(Has(a.correction, "hand") || Has(a.correction, "pass")) << a.correction;
@@ -155,14 +153,13 @@ TEST(ScriptedOperatorTest, CorrectsALongHorizonPlanThatSkipsTheHandover) {
   const auto& s = Family(scenario::Category::kLongHorizon, "green_on_blue_then_left_of_purple");
   World w(s);
   ScriptedOperator op(Scene(), s, 11);
-  op.SetWorld(&w.state);
-  const auto a = Review(op, s, {T(Action::kPick, "green cube", "left"), T(Action::kPlace, "green cube", "left", "on_top", "blue cube"),
+  const auto a = Review(op, s, &w.state, {T(Action::kPick, "green cube", "left"), T(Action::kPlace, "green cube", "left", "on_top", "blue cube"),
                                 T(Action::kMove, "green cube", "right", "left_of", "purple cube")});
   ASSERT_FALSE(a.approved);
   const TaskProblem& p = op.last_task_problems().front();
   EXPECT_EQ(p.kind, TaskProblemKind::kMissingHandover);
   EXPECT_EQ(p.task, 1);
-  EXPECT_EQ(p.arm, "left");
+  EXPECT_EQ(p.arm, vocab::Arm::kLeft);
   std::cout << "long-horizon handover: " << a.correction << "\n";
   EXPECT_TRUE(Has(a.correction, "green cube")) << a.correction;
   EXPECT_TRUE(Has(a.correction, "hand") || Has(a.correction, "pass")) << a.correction;
@@ -171,24 +168,24 @@ TEST(ScriptedOperatorTest, CorrectsALongHorizonPlanThatSkipsTheHandover) {
 TEST(ScriptedOperatorTest, CorrectsMissingStepsWrongObjectsAndReferences) {
   const auto& s = Family(scenario::Category::kLongHorizon, "red_on_blue_then_green_on_red");
   ScriptedOperator op(Scene(), s, 2);
-  const auto missing = Review(op, s, {T(Action::kMove, "red cube", "right", "on_top", "blue cube")});
+  const auto missing = Review(op, s, nullptr, {T(Action::kMove, "red cube", "right", "on_top", "blue cube")});
   ASSERT_FALSE(missing.approved);
   EXPECT_EQ(op.last_task_problems().front().kind, TaskProblemKind::kMissingStep);
   EXPECT_TRUE(Has(missing.correction, "green cube")) << missing.correction;
 
   const auto& single = Family(scenario::Category::kSingleArm, "red_on_blue");
   ScriptedOperator op2(Scene(), single, 2);
-  const auto object = Review(op2, single, {T(Action::kMove, "blue cube", "right", "on_top", "red cube")});
+  const auto object = Review(op2, single, nullptr, {T(Action::kMove, "blue cube", "right", "on_top", "red cube")});
   ASSERT_FALSE(object.approved);
-  const auto reference = Review(op2, single, {T(Action::kPick, "red cube", "right"), T(Action::kPlace, "red cube", "right", "left_of", "blue cube")});
+  const auto reference = Review(op2, single, nullptr, {T(Action::kPick, "red cube", "right"), T(Action::kPlace, "red cube", "right", "left_of", "blue cube")});
   ASSERT_FALSE(reference.approved);
   EXPECT_EQ(op2.last_task_problems().front().kind, TaskProblemKind::kWrongRelation);
   EXPECT_TRUE(Has(reference.correction, "on top of the blue cube")) << reference.correction;
-  const auto unknown = Review(op2, single, {T(Action::kMove, "yellow cube", "right", "on_top", "blue cube")});
+  const auto unknown = Review(op2, single, nullptr, {T(Action::kMove, "yellow cube", "right", "on_top", "blue cube")});
   ASSERT_FALSE(unknown.approved);
   EXPECT_EQ(op2.last_task_problems().front().kind, TaskProblemKind::kUnknownObject);
   EXPECT_TRUE(Has(unknown.correction, "yellow cube")) << unknown.correction;
-  const auto empty = Review(op2, single, {});
+  const auto empty = Review(op2, single, nullptr, {});
   EXPECT_FALSE(empty.approved);
   EXPECT_TRUE(Has(empty.correction, "red cube on top of the blue cube")) << empty.correction;
 }
@@ -199,7 +196,7 @@ TEST(ScriptedOperatorTest, SameSeedSameWordsDifferentSeedsVary) {
   auto words = [&](std::uint64_t seed) {
     ScriptedOperator op(Scene(), s, seed);
     std::vector<std::string> out;
-    for (int i = 0; i < 4; ++i) out.push_back(Review(op, s, wrong).correction);
+    for (int i = 0; i < 4; ++i) out.push_back(Review(op, s, nullptr, wrong).correction);
     return out;
   };
   EXPECT_EQ(words(7), words(7));
@@ -215,7 +212,7 @@ TEST(ScriptedOperatorTest, ReviewPosesApprovesAHeldGoalAndMeasuresAMiss) {
   World w(s);
   const Vec3 blue = w.At("blue_cube");
   ScriptedOperator op(Scene(), s, 4);
-  agent::PoseReview review;
+  dialogue::PoseReview review;
   review.world = &w.state;
   w.Put("red_cube", blue + Vec3(0, 0, 0.05));
   EXPECT_TRUE(op.ReviewPoses(review).approved);
@@ -231,7 +228,7 @@ TEST(ScriptedOperatorTest, ReviewPosesApprovesAHeldGoalAndMeasuresAMiss) {
   w.Put("red_cube", Vec3(0.45, -0.35, w.At("blue_cube").z()));
   motion::ExecutionReport report;
   report.dropped_objects = {*Scene().FindObject("red_cube")};
-  review.execution = &report;
+  review.execution = report;
   const auto dropped = op.ReviewPoses(review);
   ASSERT_FALSE(dropped.approved);
   EXPECT_EQ(op.last_pose_problems().front().kind, PoseProblemKind::kDropped);
@@ -244,7 +241,7 @@ TEST(ScriptedOperatorTest, ReviewPosesSaysWrongSideAndDistanceForBeside) {
   World w(s);
   const Vec3 blue = w.At("blue_cube");
   ScriptedOperator op(Scene(), s, 4);
-  agent::PoseReview review;
+  dialogue::PoseReview review;
   review.world = &w.state;
   w.Put("red_cube", blue + Vec3(0, 0.09, 0));
   EXPECT_TRUE(op.ReviewPoses(review).approved) << op.ReviewPoses(review).correction;
@@ -259,7 +256,7 @@ TEST(ScriptedOperatorTest, ReviewPosesSaysWrongSideAndDistanceForBeside) {
   ASSERT_FALSE(far.approved);
   EXPECT_EQ(op.last_pose_problems().front().kind, PoseProblemKind::kTooFar);
   EXPECT_TRUE(Has(far.correction, "25.0 cm")) << far.correction;
-  agent::PoseReview blind;
+  dialogue::PoseReview blind;
   EXPECT_FALSE(op.ReviewPoses(blind).approved);
 }
 

@@ -43,7 +43,7 @@ class ReferencePlannerTest : public ::testing::Test {
   }
 };
 
-// Checks an answer in the agent's sub-task format (the same rules as agent::ParseTaskList).
+// Checks an answer in the agent's sub-task format (the same rules as vocab::ParseTaskList).
 void ExpectTaskList(const json& j, const std::string& context) {
   static const std::set<std::string> kActions = {"pick", "place", "handover", "move", "release", "ready"};
   static const std::set<std::string> kRelations = {"on_top", "left_of", "right_of", "in_front_of", "behind", "at"};

@@ -1,8 +1,11 @@
 // KECRA's state-graph agent (paper §3.2, Figure 3) on the graph engine: Plan Tasks → Confirm
 // Tasks ⇄ → Generate Poses → (Pose Fix)* → execute → Confirm Poses ⇄ → End, with every step
-// checkpointed (the world included) so that a thread can be rewound or resumed after a crash.
+// checkpointed (the typed AgentState and the world) so that a thread can be rewound or resumed
+// after a crash. The agent is the system under test: it never sees the benchmark's goal or the
+// operator's preferences, and it does not judge its own success (harness/trial.hpp does).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -10,14 +13,14 @@
 #include <vector>
 
 #include "kecra/agent/episode.hpp"
-#include "kecra/agent/operator.hpp"
 #include "kecra/agent/prompts.hpp"
+#include "kecra/agent/state.hpp"
+#include "kecra/dialogue/operator.hpp"
 #include "kecra/graph/runner.hpp"
 #include "kecra/llm/chat_model.hpp"
 #include "kecra/motion/executor.hpp"
 #include "kecra/perception/pipeline.hpp"
 #include "kecra/render/renderer.hpp"
-#include "kecra/scenario/scenario.hpp"
 
 namespace kecra::agent {
 
@@ -41,7 +44,7 @@ struct AgentConfig {
   std::optional<std::int64_t> seed;
   int max_pose_fixes = 3;    // Pose Fix attempts per Generate Poses round
   int max_task_reasks = 2;   // re-asks after a malformed Plan Tasks answer
-  int step_cap = 20;         // the paper's steps; the episode fails with kStepCap beyond it
+  int step_cap = 20;         // the paper's steps; the episode ends with kStepCap beyond it
   bool oracle_perception = false;  // ablation: describe the scene from ground truth
   std::vector<std::string> queries;  // object names perception looks for
   std::filesystem::path image_dir;   // where checkpoint images go (empty: none)
@@ -57,9 +60,22 @@ struct AgentParts {
   const perception::Perceiver* perceiver = nullptr;
   llm::ChatModel* chat = nullptr;
   graph::Checkpointer* checkpoints = nullptr;
-  Retrieval* retrieval = nullptr;                 // null: no retrieval (no-kg, prompt-only)
-  const std::vector<scenario::Predicate>* goal = nullptr;  // null: success = operator approval
-  std::vector<motion::SlipEvent> slips;           // perturbations during execution
+  Retrieval* retrieval = nullptr;  // null: no retrieval (no-kg, prompt-only)
+  // The cell's scheduled disturbances: the executor (the arms' hardware) applies them during the
+  // episode's first execution; the agent's nodes never read them.
+  std::vector<motion::SlipEvent> slips;
+};
+
+// The outcome of one episode as the agent knows it.
+struct EpisodeResult {
+  std::string thread_id;
+  std::int64_t checkpoint_id = 0;  // the last checkpoint of the episode
+  EpisodeStatus status = EpisodeStatus::kInvalidOutput;
+  std::string detail;  // why, in words (the LLM error, the pose problem, ...)
+  int steps = 0;       // Plan Tasks, Confirm Tasks, Generate Poses, Confirm Poses visits (paper §4.1)
+  int fixes = 0;       // Pose Fix calls (no human involved)
+  int llm_calls = 0;
+  AgentState state;    // the whole record: visits, LLM calls, answers, executions, retrievals
 };
 
 class KecraAgent {
@@ -70,20 +86,20 @@ class KecraAgent {
 
   // Runs a whole episode on a new thread, asking `op` at each checkpoint. Throws InputError,
   // before anything runs or is stored, for an empty instruction or one that names no object in view.
-  EpisodeResult RunEpisode(const std::string& thread_id, const std::string& instruction, Operator& op);
+  EpisodeResult RunEpisode(const std::string& thread_id, const std::string& instruction, dialogue::Operator& op);
   // Rewind: resumes from an earlier checkpoint (a new branch; the world is restored), asking `op`
   // if that checkpoint waits for an answer, and runs to the end.
-  EpisodeResult RewindTo(std::int64_t checkpoint_id, Operator& op);
+  EpisodeResult RewindTo(std::int64_t checkpoint_id, dialogue::Operator& op);
   // Resumes a thread after the process died, from its last checkpoint.
-  EpisodeResult ResumeThread(const std::string& thread_id, Operator& op);
+  EpisodeResult ResumeThread(const std::string& thread_id, dialogue::Operator& op);
 
   // Step-wise use: start (perceives first; throws InputError like RunEpisode), then answer
   // interrupts one at a time.
   graph::RunOutcome Start(const std::string& thread_id, const std::string& instruction);
-  graph::RunOutcome Answer(const std::string& thread_id, const OperatorAnswer& answer);
-  graph::RunOutcome Rewind(std::int64_t checkpoint_id, const std::optional<OperatorAnswer>& answer);
-  // Asks `op` about an interrupted outcome (builds the review a person would see).
-  OperatorAnswer Ask(const graph::RunOutcome& outcome, Operator& op);
+  graph::RunOutcome Answer(const std::string& thread_id, const dialogue::OperatorAnswer& answer);
+  graph::RunOutcome Rewind(std::int64_t checkpoint_id, const std::optional<dialogue::OperatorAnswer>& answer);
+  // Asks `op` about an interrupted outcome, with the review built from its checkpointed state.
+  dialogue::OperatorAnswer Ask(const graph::RunOutcome& outcome, dialogue::Operator& op);
   // The episode's result as the outcome's state says.
   EpisodeResult ResultOf(const graph::RunOutcome& outcome) const;
 
@@ -93,7 +109,7 @@ class KecraAgent {
   class Nodes;
   // Asks the operator at every interrupt until the run ends; while `rewinding` (a checkpoint id,
   // 0 for none) is set, the answer resumes that checkpoint as a new branch.
-  EpisodeResult Drive(graph::RunOutcome outcome, Operator& op, std::int64_t rewinding = 0);
+  EpisodeResult Drive(graph::RunOutcome outcome, dialogue::Operator& op, std::int64_t rewinding = 0);
   // The outcome stored at a checkpoint, with the world restored to it.
   graph::RunOutcome AsItWas(std::int64_t checkpoint_id);
 
@@ -104,21 +120,6 @@ class KecraAgent {
   graph::StateGraph graph_;
   std::unique_ptr<graph::WorldSnapshotter> snapshotter_;
   std::unique_ptr<graph::Runner> runner_;
-};
-
-// Answers from a fixed list, in order (tests and scripted demos); throws InputError when it runs out.
-class ScriptedAnswers final : public Operator {
- public:
-  explicit ScriptedAnswers(std::vector<OperatorAnswer> answers) : answers_(std::move(answers)) {}
-  OperatorAnswer ReviewTasks(const TaskReview& review) override;
-  OperatorAnswer ReviewPoses(const PoseReview& review) override;
-  std::string Describe() const override { return "scripted-list"; }
-  std::size_t used() const { return next_; }
-
- private:
-  OperatorAnswer Next(const char* where);
-  std::vector<OperatorAnswer> answers_;
-  std::size_t next_ = 0;
 };
 
 }  // namespace kecra::agent

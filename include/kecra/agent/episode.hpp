@@ -1,26 +1,32 @@
-// What an episode leaves behind: the closed status, the paper's step count, the fix count, and a
-// record of every node visit, LLM call, operator answer, validation error and execution.
+// How an episode ended as the agent knows it, and the agent's modes. The agent does not know the
+// benchmark's goal: whether an approved episode met it is judged by the trial harness
+// (harness/trial.hpp) on the physics state afterwards.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <string_view>
 
-#include <nlohmann/json.hpp>
+#include "kecra/core/enum_names.hpp"
 
 namespace kecra::agent {
 
-// How an episode ended (OMPL-style closed status).
+// How an episode ended (closed set).
 enum class EpisodeStatus {
-  kSuccess,          // the operator approved and the goal holds (or there is no goal to check)
-  kGoalNotMet,       // the run ended but the goal's predicates do not hold
-  kStepCap,          // the scenario's step cap was reached
+  kApproved,         // the operator approved the executed result
+  kExecuted,         // prompt-only: the poses ran and nobody reviews them
+  kStepCap,          // the step cap was reached
   kInvalidOutput,    // the model's output stayed unusable after the capped fixes or re-asks
   kLlmError,         // the model could not be called (unreachable, auth, truncated, ...)
   kSimulationError,  // the physics went unstable during execution
 };
+inline constexpr EnumName<EpisodeStatus> kEpisodeStatusNames[] = {
+    {EpisodeStatus::kApproved, "approved"},         {EpisodeStatus::kExecuted, "executed"},
+    {EpisodeStatus::kStepCap, "step_cap"},          {EpisodeStatus::kInvalidOutput, "invalid_output"},
+    {EpisodeStatus::kLlmError, "llm_error"},        {EpisodeStatus::kSimulationError, "simulation_error"}};
+static_assert(IsCompleteTable(kEpisodeStatusNames));
 
-// "success", "goal_not_met", "step_cap", "invalid_output", "llm_error", "simulation_error".
+// "approved", "executed", "step_cap", "invalid_output", "llm_error", "simulation_error".
 const char* EpisodeStatusName(EpisodeStatus status);
 // Parses the names above; nullopt otherwise.
 std::optional<EpisodeStatus> ParseEpisodeStatus(std::string_view name);
@@ -31,21 +37,13 @@ enum class AgentMode {
   kNoKg,        // the same graph without retrieval
   kPromptOnly,  // one call from instruction + environment + demonstrations to poses, executed once
 };
+inline constexpr EnumName<AgentMode> kAgentModeNames[] = {
+    {AgentMode::kKecra, "kecra"}, {AgentMode::kNoKg, "no-kg"}, {AgentMode::kPromptOnly, "prompt-only"}};
+static_assert(IsCompleteTable(kAgentModeNames));
 
 // "kecra", "no-kg", "prompt-only".
 const char* AgentModeName(AgentMode mode);
 // Parses the names above; throws InputError naming the text otherwise.
 AgentMode ParseAgentMode(std::string_view name);
-
-// The outcome of one episode.
-struct EpisodeResult {
-  std::string thread_id;
-  EpisodeStatus status = EpisodeStatus::kGoalNotMet;
-  std::string detail;  // why, in words (the failing predicate, the LLM error, ...)
-  int steps = 0;       // Plan Tasks, Confirm Tasks, Generate Poses, Confirm Poses visits (paper §4.1)
-  int fixes = 0;       // Pose Fix calls (no human involved)
-  int llm_calls = 0;
-  nlohmann::json record;  // node_visits, llm_calls, operator_answers, validation_errors, executions
-};
 
 }  // namespace kecra::agent

@@ -26,6 +26,10 @@ struct ChatMessage {
   Role role = Role::kUser;
   std::string content;
 };
+// A message as OpenAI's API writes it: {"role": .., "content": ..}.
+void to_json(nlohmann::json& j, const ChatMessage& message);
+// The inverse; throws InputError for an unknown role, nlohmann::json::exception for a missing field.
+void from_json(const nlohmann::json& j, ChatMessage& message);
 
 // The output format the model is asked for (OpenAI's `response_format`).
 struct ResponseFormat {

@@ -33,7 +33,7 @@ enum class CacheMode {
 
 // "off", "read-write" or "replay".
 const char* CacheModeName(CacheMode mode);
-// Parses "off", "read-write" (or "rw") and "replay"; throws InputError naming the text otherwise.
+// Parses "off", "read-write" (or "rw") and "replay" (or "replay-only"); throws InputError naming the text otherwise.
 CacheMode ParseCacheMode(std::string_view text);
 
 // One stored answer.

@@ -8,6 +8,9 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "kecra/core/enum_names.hpp"
 #include "kecra/motion/ik.hpp"
 #include "kecra/motion/pose.hpp"
 #include "kecra/sim/scene.hpp"
@@ -46,6 +49,13 @@ enum class ExecutionStatus {
   kSimulationError,  // the physics went unstable
 };
 
+inline constexpr EnumName<ExecutionStatus> kExecutionStatusNames[] = {
+    {ExecutionStatus::kCompleted, "completed"},
+    {ExecutionStatus::kRejected, "rejected"},
+    {ExecutionStatus::kTrackingFailure, "tracking failure"},
+    {ExecutionStatus::kSimulationError, "simulation error"}};
+static_assert(IsCompleteTable(kExecutionStatusNames));
+
 // "completed", "rejected", "tracking failure" or "simulation error".
 const char* ExecutionStatusName(ExecutionStatus status);
 
@@ -69,6 +79,13 @@ struct ExecutionReport {
   // Issues and events as readable lines.
   std::string Summary() const;
 };
+
+// JSON codecs (checkpoints keep the last execution's report with the agent's state).
+void to_json(nlohmann::json& j, const ExecutionEvent& event);
+void from_json(const nlohmann::json& j, ExecutionEvent& event);
+void to_json(nlohmann::json& j, const ExecutionReport& report);
+// Throws nlohmann::json::exception for missing fields and InputError for an unknown status.
+void from_json(const nlohmann::json& j, ExecutionReport& report);
 
 class Executor {
  public:

@@ -11,10 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "kecra/agent/operator.hpp"
-#include "kecra/agent/tasks.hpp"
+#include "kecra/core/enum_names.hpp"
+#include "kecra/dialogue/operator.hpp"
 #include "kecra/scenario/scenario.hpp"
 #include "kecra/sim/scene.hpp"
+#include "kecra/vocab/task.hpp"
 
 namespace kecra::operators {
 
@@ -31,6 +32,18 @@ enum class TaskProblemKind {
   kWrongObject,      // another object moved instead of the goal's
   kMissingStep,      // a step of the instruction is not in the plan
 };
+inline constexpr EnumName<TaskProblemKind> kTaskProblemKindNames[] = {
+    {TaskProblemKind::kEmptyPlan, "empty plan"},
+    {TaskProblemKind::kUnknownObject, "unknown object"},
+    {TaskProblemKind::kUnreachable, "unreachable"},
+    {TaskProblemKind::kMissingHandover, "missing handover"},
+    {TaskProblemKind::kNotHeld, "not held"},
+    {TaskProblemKind::kPreference, "preference"},
+    {TaskProblemKind::kWrongRelation, "wrong relation"},
+    {TaskProblemKind::kWrongReference, "wrong reference"},
+    {TaskProblemKind::kWrongObject, "wrong object"},
+    {TaskProblemKind::kMissingStep, "missing step"}};
+static_assert(IsCompleteTable(kTaskProblemKindNames));
 // "empty plan", "unknown object", "unreachable", ... for records.
 const char* TaskProblemKindName(TaskProblemKind kind);
 
@@ -39,7 +52,7 @@ struct TaskProblem {
   TaskProblemKind kind = TaskProblemKind::kEmptyPlan;
   int task = -1;           // 0-based index of the offending task (-1: the plan as a whole)
   std::string object;      // display name of the object concerned
-  std::string arm;         // "left" or "right": the arm the task used
+  vocab::Arm arm = vocab::Arm::kRight;  // the arm the task used (where the kind concerns an arm)
   std::string reference;   // the reference the goal wants
   std::string got;         // what the plan has instead (a relation, a reference or an object)
   scenario::PredicateKind want = scenario::PredicateKind::kOnTop;  // the relation the goal wants
@@ -48,6 +61,14 @@ struct TaskProblem {
 
 // What is wrong with the executed result (closed set).
 enum class PoseProblemKind { kNoWorld, kDropped, kOffTable, kMissedOnTop, kWrongSide, kTooClose, kTooFar, kOffLine, kTipped, kNotOnTable, kMissedPoint };
+inline constexpr EnumName<PoseProblemKind> kPoseProblemKindNames[] = {
+    {PoseProblemKind::kNoWorld, "no world"},       {PoseProblemKind::kDropped, "dropped"},
+    {PoseProblemKind::kOffTable, "off table"},     {PoseProblemKind::kMissedOnTop, "missed on top"},
+    {PoseProblemKind::kWrongSide, "wrong side"},   {PoseProblemKind::kTooClose, "too close"},
+    {PoseProblemKind::kTooFar, "too far"},         {PoseProblemKind::kOffLine, "off line"},
+    {PoseProblemKind::kTipped, "tipped"},          {PoseProblemKind::kNotOnTable, "not on table"},
+    {PoseProblemKind::kMissedPoint, "missed point"}};
+static_assert(IsCompleteTable(kPoseProblemKindNames));
 // "dropped", "missed on top", ... for records.
 const char* PoseProblemKindName(PoseProblemKind kind);
 
@@ -62,25 +83,24 @@ struct PoseProblem {
 };
 
 // The scripted operator. Construct one per trial (the seed picks its words).
-class ScriptedOperator : public agent::Operator {
+class ScriptedOperator : public dialogue::Operator {
  public:
   // `scene` and `scenario` must outlive the operator. `seed` seeds the template choices
   // (SeedFor(seed, "operator/" + scenario name)); the same seed gives the same words.
   ScriptedOperator(const sim::SceneModel& scene, const scenario::Scenario& scenario, std::uint64_t seed);
 
-  // The table as the operator sees it at Confirm Tasks (object positions decide which arm reaches
-  // what); without one, the scenario's default layout is used. Not owned; may be null.
-  void SetWorld(const sim::SceneState* world) { world_ = world; }
-
-  // Checks a task list against the goal, the steps and the arms' reach; empty when it is right.
-  std::vector<TaskProblem> CheckTasks(const std::vector<agent::SubTask>& tasks, const std::string& instruction) const;
+  // Checks a task list against the goal, the steps and the arms' reach on the table `world` (the
+  // object positions decide which arm reaches what; null: the scenario's default layout); empty
+  // when it is right.
+  std::vector<TaskProblem> CheckTasks(const std::vector<vocab::SubTask>& tasks, const std::string& instruction,
+                                      const sim::SceneState* world) const;
   // Measures the goal's predicates in `world` and says what is wrong; empty when the goal holds.
   std::vector<PoseProblem> CheckResult(const sim::SceneState& world, const motion::ExecutionReport* execution);
 
   // Approves the task list, or corrects its first problem in words.
-  agent::OperatorAnswer ReviewTasks(const agent::TaskReview& review) override;
+  dialogue::OperatorAnswer ReviewTasks(const dialogue::TaskReview& review) override;
   // Approves the executed result, or says what is wrong with numbers and directions.
-  agent::OperatorAnswer ReviewPoses(const agent::PoseReview& review) override;
+  dialogue::OperatorAnswer ReviewPoses(const dialogue::PoseReview& review) override;
   // e.g. "scripted(seed 7, beside=left_of next_to=left_of@0.09 in_front_of=in_front_of)".
   std::string Describe() const override;
 
@@ -94,14 +114,14 @@ class ScriptedOperator : public agent::Operator {
   std::string Say(const TaskProblem& problem);
   // One of the templates, chosen by the seeded generator.
   const std::string& Pick(const std::vector<std::string>& templates);
-  // World position (m) of an object as the operator sees it now.
-  Vec3 SeenPosition(int object) const;
+  // World position (m) of an object as the operator sees it on the table `world` (null: the
+  // scenario's default layout).
+  Vec3 SeenPosition(int object, const sim::SceneState* world) const;
 
   const sim::SceneModel& scene_;
   const scenario::Scenario& scenario_;
   std::uint64_t seed_;
   std::mt19937_64 rng_;
-  const sim::SceneState* world_ = nullptr;
   std::vector<TaskProblem> last_task_problems_;
   std::vector<PoseProblem> last_pose_problems_;
 };

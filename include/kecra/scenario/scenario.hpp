@@ -10,10 +10,13 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "kecra/core/enum_names.hpp"
 #include "kecra/core/geometry.hpp"
 #include "kecra/sim/scene.hpp"
+#include "kecra/vocab/relation.hpp"
 
 namespace kecra::scenario {
 
@@ -45,13 +48,34 @@ struct Randomization {
   int max_tries = 1000;           // rejection-sampling attempts per object
 };
 
-// The kinds of goal predicate (closed set).
+// The kinds of goal predicate (closed set): the six relations of a plan (vocab::Relation, same
+// order and spelling) and three more.
 enum class PredicateKind { kOnTop, kLeftOf, kRightOf, kInFrontOf, kBehind, kAt, kStacked, kUpright, kOnTable };
+inline constexpr EnumName<PredicateKind> kPredicateKindNames[] = {
+    {PredicateKind::kOnTop, "on_top"},     {PredicateKind::kLeftOf, "left_of"}, {PredicateKind::kRightOf, "right_of"},
+    {PredicateKind::kInFrontOf, "in_front_of"}, {PredicateKind::kBehind, "behind"}, {PredicateKind::kAt, "at"},
+    {PredicateKind::kStacked, "stacked"}, {PredicateKind::kUpright, "upright"}, {PredicateKind::kOnTable, "on_table"}};
+static_assert(IsCompleteTable(kPredicateKindNames));
 // Scenario-file spelling of a kind, e.g. "on_top".
 const char* PredicateKindName(PredicateKind kind);
 
+// The predicate kind of a plan's relation.
+constexpr PredicateKind KindOf(vocab::Relation relation) { return static_cast<PredicateKind>(relation); }
+// The plan relation a kind is, or nullopt for stacked, upright and on_table.
+constexpr std::optional<vocab::Relation> RelationOf(PredicateKind kind) {
+  if (static_cast<int>(kind) > static_cast<int>(PredicateKind::kAt)) return std::nullopt;
+  return static_cast<vocab::Relation>(kind);
+}
+static_assert(std::string_view(NameOf(kPredicateKindNames, KindOf(vocab::Relation::kBehind))) ==
+                  vocab::RelationName(vocab::Relation::kBehind) &&
+              std::string_view(NameOf(kPredicateKindNames, KindOf(vocab::Relation::kAt))) == vocab::RelationName(vocab::Relation::kAt),
+              "the first six predicate kinds are the plan's relations, in order");
+
 // The frame in which a directional predicate (left_of, right_of, in_front_of, behind) is judged.
 enum class Frame { kWorld, kLeftArm, kRightArm, kCamera };
+inline constexpr EnumName<Frame> kFrameNames[] = {
+    {Frame::kWorld, "world"}, {Frame::kLeftArm, "left_arm"}, {Frame::kRightArm, "right_arm"}, {Frame::kCamera, "camera"}};
+static_assert(IsCompleteTable(kFrameNames));
 // Scenario-file spelling of a frame, e.g. "left_arm".
 const char* FrameName(Frame frame);
 
@@ -80,6 +104,8 @@ struct Predicate {
 enum class PerturbationKind { kSlip };
 // How a slip happens: the gripper loosens to an opening, or the held object is displaced.
 enum class SlipMode { kLoosen, kDisplace };
+inline constexpr EnumName<SlipMode> kSlipModeNames[] = {{SlipMode::kLoosen, "loosen"}, {SlipMode::kDisplace, "displace"}};
+static_assert(IsCompleteTable(kSlipModeNames));
 
 // A perturbation the executor applies; exactly one of during_pose / at_time is set.
 struct Perturbation {
@@ -96,6 +122,9 @@ struct Perturbation {
 
 // The Table 1 task categories (section 4.1 of the paper).
 enum class Category { kSingleArm, kCrossArm, kLongHorizon };
+inline constexpr EnumName<Category> kCategoryNames[] = {
+    {Category::kSingleArm, "single_arm"}, {Category::kCrossArm, "cross_arm"}, {Category::kLongHorizon, "long_horizon"}};
+static_assert(IsCompleteTable(kCategoryNames));
 // Scenario-file spelling of a category: "single_arm", "cross_arm" or "long_horizon".
 const char* CategoryName(Category category);
 // Parses a category spelling; nullopt if unknown.
@@ -179,6 +208,9 @@ LoadedScenario LoadScenarioWithModel(const std::filesystem::path& path);
 
 // A scenario file name under the data directory's scenarios/, e.g. ScenarioPath("default").
 std::filesystem::path ScenarioPath(const std::string& name);
+// A scenario given as a path, or as a name under scenarios/ ("handover"); throws InputError
+// naming both places when it is neither.
+std::filesystem::path FindScenario(const std::string& path_or_name);
 
 // Default world-frame position of an object, m: the model's "ready" keyframe placement.
 Vec3 KeyframePosition(const sim::SceneModel& scene, int object);

@@ -14,16 +14,15 @@
 #include <vector>
 
 #include "kecra/core/geometry.hpp"
+#include "kecra/vocab/arm.hpp"
 
 namespace kecra::sim {
 
-// The two arms, numbered as in the paper's pose format: 0 = right, 1 = left.
-enum class ArmSide { kRight = 0, kLeft = 1 };
-inline constexpr std::array<ArmSide, 2> kArmSides = {ArmSide::kRight, ArmSide::kLeft};
+// The two arms, numbered as in the paper's pose format: 0 = right, 1 = left (the vocabulary's Arm).
+using ArmSide = vocab::Arm;
+inline constexpr std::array<ArmSide, 2> kArmSides = vocab::kArms;
+using vocab::ArmName;
 inline constexpr int kArmJoints = 6;
-
-// "left" or "right".
-const char* ArmName(ArmSide side);
 
 // Ids and addresses of one arm in the compiled model.
 struct ArmInfo {

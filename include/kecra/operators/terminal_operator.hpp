@@ -6,11 +6,11 @@
 
 #include <iosfwd>
 
-#include "kecra/agent/operator.hpp"
 #include "kecra/core/error.hpp"
+#include "kecra/dialogue/operator.hpp"
 #include "kecra/graph/checkpointer.hpp"
 
-namespace kecra::agent {
+namespace kecra::operators {
 
 // Thrown when the person types "quit" or the input ends; the episode stays in the checkpoint
 // store and can be resumed later.
@@ -19,20 +19,20 @@ class OperatorQuit : public Error {
   using Error::Error;
 };
 
-class TerminalOperator final : public Operator {
+class TerminalOperator final : public dialogue::Operator {
  public:
   // `checkpoints` (may be null) lets "history" list the thread's checkpoints.
   TerminalOperator(std::istream& in, std::ostream& out, graph::Checkpointer* checkpoints);
-  OperatorAnswer ReviewTasks(const TaskReview& review) override;
-  OperatorAnswer ReviewPoses(const PoseReview& review) override;
+  dialogue::OperatorAnswer ReviewTasks(const dialogue::TaskReview& review) override;
+  dialogue::OperatorAnswer ReviewPoses(const dialogue::PoseReview& review) override;
   std::string Describe() const override { return "terminal"; }
   void Notify(const std::string& message) override;
 
  private:
-  OperatorAnswer ReadAnswer(const std::string& thread_id);
+  dialogue::OperatorAnswer ReadAnswer(const std::string& thread_id);
   std::istream& in_;
   std::ostream& out_;
   graph::Checkpointer* checkpoints_;
 };
 
-}  // namespace kecra::agent
+}  // namespace kecra::operators

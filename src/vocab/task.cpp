@@ -1,35 +1,33 @@
-#include "kecra/agent/tasks.hpp"
+#include "kecra/vocab/task.hpp"
 
 #include <algorithm>
 #include <sstream>
 
-namespace kecra::agent {
+#include "kecra/core/error.hpp"
+
+namespace kecra::vocab {
 namespace {
 
-constexpr const char* kActionNames[] = {"pick", "place", "handover", "move", "release", "ready"};
 constexpr const char* kTaskKeys[] = {"action", "object", "arm", "relation", "reference", "description"};
-
-bool IsRelation(const std::string& name) {
-  return std::any_of(std::begin(kRelations), std::end(kRelations), [&](const char* r) { return name == r; });
-}
 
 }  // namespace
 
-const char* ActionName(Action action) { return kActionNames[static_cast<int>(action)]; }
-
-std::optional<Action> ParseAction(std::string_view name) {
-  for (int i = 0; i < 6; ++i) {
-    if (name == kActionNames[i]) return static_cast<Action>(i);
-  }
-  return std::nullopt;
+bool SubTask::operator==(const SubTask& other) const {
+  return action == other.action && object == other.object && arm == other.arm && relation == other.relation &&
+         reference == other.reference && description == other.description;
 }
 
-nlohmann::json SubTask::ToJson() const {
-  nlohmann::json j = {{"action", ActionName(action)}, {"object", object}, {"arm", arm}};
-  if (relation) j["relation"] = *relation;
-  if (reference) j["reference"] = *reference;
-  j["description"] = description;
-  return j;
+void to_json(nlohmann::json& j, const SubTask& task) {
+  j = {{"action", ActionName(task.action)}, {"object", task.object}, {"arm", ArmName(task.arm)}};
+  if (task.relation) j["relation"] = RelationName(*task.relation);
+  if (task.reference) j["reference"] = *task.reference;
+  j["description"] = task.description;
+}
+
+void from_json(const nlohmann::json& j, SubTask& task) {
+  const TaskListParse parse = ParseTaskList(nlohmann::json::array({j}).dump());
+  if (!parse.ok()) throw InputError("malformed sub-task " + j.dump() + ": " + parse.errors.front());
+  task = parse.tasks.front();
 }
 
 std::optional<nlohmann::json> ExtractJson(std::string_view answer) {
@@ -102,27 +100,31 @@ TaskListParse ParseTaskList(std::string_view answer) {
     const auto action = text("action");
     const auto parsed_action = action ? ParseAction(*action) : std::nullopt;
     if (!parsed_action) {
-      parse.errors.push_back(label + ": \"action\" must be one of pick, place, handover, move, release, ready" +
+      parse.errors.push_back(label + ": \"action\" must be one of " + NameList(kActionNames, ", ") +
                              (action ? ", got \"" + *action + "\"" : std::string(", and is missing")));
       continue;
     }
     task.action = *parsed_action;
     task.object = text("object").value_or("");
-    task.arm = text("arm").value_or("");
-    task.relation = text("relation");
+    const std::string arm = text("arm").value_or("");
+    const std::optional<std::string> relation = text("relation");
     task.reference = text("reference");
     task.description = text("description").value_or("");
     if (task.object.empty() && task.action != Action::kReady && task.action != Action::kRelease) {
       parse.errors.push_back(label + ": \"object\" is missing");
     }
-    if (task.arm != "left" && task.arm != "right") {
-      parse.errors.push_back(label + ": \"arm\" must be \"left\" or \"right\", got \"" + task.arm + "\"");
+    if (const auto parsed_arm = ParseArm(arm)) {
+      task.arm = *parsed_arm;
+    } else {
+      parse.errors.push_back(label + ": \"arm\" must be \"left\" or \"right\", got \"" + arm + "\"");
     }
-    if (task.relation && !IsRelation(*task.relation)) {
-      parse.errors.push_back(label + ": unknown relation \"" + *task.relation +
-                             "\"; use on_top, left_of, right_of, in_front_of, behind or at");
+    if (relation) {
+      task.relation = ParseRelation(*relation);
+      if (!task.relation) {
+        parse.errors.push_back(label + ": unknown relation \"" + *relation + "\"; use " + NameList(kRelationNames));
+      }
     }
-    if ((task.action == Action::kPlace || task.action == Action::kMove) && (!task.relation || !task.reference)) {
+    if ((task.action == Action::kPlace || task.action == Action::kMove) && (!relation || !task.reference)) {
       parse.errors.push_back(label + ": a " + std::string(ActionName(task.action)) + " needs \"relation\" and \"reference\"");
     }
     parse.tasks.push_back(std::move(task));
@@ -131,9 +133,7 @@ TaskListParse ParseTaskList(std::string_view answer) {
 }
 
 std::string FormatTaskList(const std::vector<SubTask>& tasks) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const SubTask& task : tasks) list.push_back(task.ToJson());
-  return nlohmann::json{{"tasks", list}}.dump();
+  return nlohmann::json{{"tasks", tasks}}.dump();
 }
 
 std::string DescribeTaskList(const std::vector<SubTask>& tasks) {
@@ -141,12 +141,12 @@ std::string DescribeTaskList(const std::vector<SubTask>& tasks) {
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const SubTask& t = tasks[i];
     out << i + 1 << ". " << ActionName(t.action) << " " << t.object;
-    if (t.relation) out << " " << *t.relation << (t.reference ? " " + *t.reference : "");
-    out << " with the " << t.arm << " arm";
+    if (t.relation) out << " " << RelationName(*t.relation) << (t.reference ? " " + *t.reference : "");
+    out << " with the " << ArmName(t.arm) << " arm";
     if (!t.description.empty()) out << " - " << t.description;
     out << "\n";
   }
   return out.str();
 }
 
-}  // namespace kecra::agent
+}  // namespace kecra::vocab

@@ -1,5 +1,6 @@
-// The structured sub-task list that Plan Tasks answers with (whichever model wrote it), and its
-// strict parsing. Structure is what lets an operator, scripted or human, check a plan.
+// The structured sub-task list that Plan Tasks answers with (whichever model wrote it), its
+// strict parsing and its JSON codec. Structure is what lets an operator, scripted or human,
+// check a plan.
 #pragma once
 
 #include <optional>
@@ -9,7 +10,10 @@
 
 #include <nlohmann/json.hpp>
 
-namespace kecra::agent {
+#include "kecra/vocab/arm.hpp"
+#include "kecra/vocab/relation.hpp"
+
+namespace kecra::vocab {
 
 // What a sub-task does.
 enum class Action {
@@ -21,25 +25,32 @@ enum class Action {
   kReady,     // `arm` returns to the ready pose
 };
 
-// "pick", "place", "handover", "move", "release" or "ready".
-const char* ActionName(Action action);
-// Parses an action name; nullopt if unknown.
-std::optional<Action> ParseAction(std::string_view name);
+inline constexpr EnumName<Action> kActionNames[] = {{Action::kPick, "pick"},   {Action::kPlace, "place"},
+                                                    {Action::kHandover, "handover"}, {Action::kMove, "move"},
+                                                    {Action::kRelease, "release"},   {Action::kReady, "ready"}};
+static_assert(IsCompleteTable(kActionNames));
 
-// The spatial relations a place or move can name. Ambiguous words of an instruction ("beside",
-// "next to") must be resolved into one of these by the planner.
-inline constexpr const char* kRelations[] = {"on_top", "left_of", "right_of", "in_front_of", "behind", "at"};
+// "pick", "place", "handover", "move", "release" or "ready".
+constexpr const char* ActionName(Action action) { return NameOf(kActionNames, action); }
+// Parses an action name; nullopt if unknown.
+constexpr std::optional<Action> ParseAction(std::string_view name) { return ValueOf(kActionNames, name); }
 
 struct SubTask {
   Action action = Action::kPick;
-  std::string object;                  // display name, e.g. "red cube"
-  std::string arm;                     // "left" or "right"
-  std::optional<std::string> relation;  // one of kRelations (place, move)
+  std::string object;                  // display name, e.g. "red cube" (empty for ready/release)
+  Arm arm = Arm::kRight;
+  std::optional<Relation> relation;    // place, move
   std::optional<std::string> reference;  // the reference object's display name (place, move)
-  std::string description;              // free text for people
+  std::string description;             // free text for people
 
-  nlohmann::json ToJson() const;
+  bool operator==(const SubTask& other) const;
 };
+
+// {"action": .., "object": .., "arm": .., ["relation": .., "reference": ..,] "description": ..}.
+void to_json(nlohmann::json& j, const SubTask& task);
+// The inverse of to_json; throws nlohmann::json::exception or InputError on a malformed task
+// (use ParseTaskList for a model's answer).
+void from_json(const nlohmann::json& j, SubTask& task);
 
 // The result of reading a Plan Tasks answer: the tasks, or why the answer is not acceptable.
 struct TaskListParse {
@@ -55,10 +66,10 @@ TaskListParse ParseTaskList(std::string_view answer);
 
 // The task list as the JSON text shown in later prompts and to operators: {"tasks": [...]}.
 std::string FormatTaskList(const std::vector<SubTask>& tasks);
-// One line per task for people: "1. pick red cube with the right arm — pick up the red cube".
+// One line per task for people: "1. pick red cube with the right arm - pick up the red cube".
 std::string DescribeTaskList(const std::vector<SubTask>& tasks);
 
 // The first JSON object or array in a model's answer (skipping prose and code fences), or nullopt.
 std::optional<nlohmann::json> ExtractJson(std::string_view answer);
 
-}  // namespace kecra::agent
+}  // namespace kecra::vocab

@@ -1,25 +1,14 @@
-#include "kecra/agent/terminal_operator.hpp"
+#include "kecra/operators/terminal_operator.hpp"
 
-#include <algorithm>
 #include <istream>
 #include <ostream>
 #include <string>
 
-namespace kecra::agent {
-namespace {
+#include "kecra/core/text.hpp"
 
-std::string Trim(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos) return "";
-  return text.substr(first, text.find_last_not_of(" \t\r\n") - first + 1);
-}
+namespace kecra::operators {
 
-std::string Lower(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
-  return text;
-}
-
-}  // namespace
+using dialogue::OperatorAnswer;
 
 TerminalOperator::TerminalOperator(std::istream& in, std::ostream& out, graph::Checkpointer* checkpoints)
     : in_(in), out_(out), checkpoints_(checkpoints) {}
@@ -60,19 +49,14 @@ OperatorAnswer TerminalOperator::ReadAnswer(const std::string& thread_id) {
   }
 }
 
-OperatorAnswer TerminalOperator::ReviewTasks(const TaskReview& review) {
-  out_ << "\n== Confirm Tasks (checkpoint " << review.checkpoint_id << ", round " << review.round << ")\n"
-       << review.environment << "\nProposed sub-tasks:\n" << DescribeTaskList(review.tasks);
-  if (!review.image.empty()) out_ << "Scene image: " << review.image.string() << "\n";
+OperatorAnswer TerminalOperator::ReviewTasks(const dialogue::TaskReview& review) {
+  out_ << "\n" << dialogue::FormatTaskReview(review);
   return ReadAnswer(review.thread_id);
 }
 
-OperatorAnswer TerminalOperator::ReviewPoses(const PoseReview& review) {
-  out_ << "\n== Confirm Poses (checkpoint " << review.checkpoint_id << ", round " << review.round << ")\n"
-       << "Executed poses:\n" << motion::FormatPoseList(review.poses) << "\n";
-  if (review.execution) out_ << review.execution->Summary();
-  if (!review.image.empty()) out_ << "Scene image: " << review.image.string() << "\n";
+OperatorAnswer TerminalOperator::ReviewPoses(const dialogue::PoseReview& review) {
+  out_ << "\n" << dialogue::FormatPoseReview(review);
   return ReadAnswer(review.thread_id);
 }
 
-}  // namespace kecra::agent
+}  // namespace kecra::operators

@@ -1,8 +1,10 @@
-#include "kecra/agent/tasks.hpp"
+#include "kecra/vocab/task.hpp"
 
 #include <gtest/gtest.h>
 
-namespace kecra::agent {
+#include "kecra/core/error.hpp"
+
+namespace kecra::vocab {
 namespace {
 
 TEST(TaskListTest, ParsesStructuredSubTasksInsideProse) {
@@ -35,4 +37,40 @@ TEST(TaskListTest, NamesEveryProblem) {
 }
 
 }  // namespace
-}  // namespace kecra::agent
+}  // namespace kecra::vocab
+
+namespace kecra::vocab {
+namespace {
+
+TEST(TaskListTest, JsonCodecRoundTripsTypedFields) {
+  SubTask task;
+  task.action = Action::kMove;
+  task.object = "green cube";
+  task.arm = Arm::kLeft;
+  task.relation = Relation::kInFrontOf;
+  task.reference = "purple cube";
+  task.description = "slide it forward";
+  const nlohmann::json j = task;
+  EXPECT_EQ(j.at("arm"), "left");
+  EXPECT_EQ(j.at("relation"), "in_front_of");
+  EXPECT_EQ(j.get<SubTask>(), task);
+  SubTask ready;
+  ready.action = Action::kReady;
+  ready.arm = Arm::kRight;
+  EXPECT_EQ(nlohmann::json(ready).get<SubTask>(), ready);
+  EXPECT_FALSE(nlohmann::json(ready).contains("relation"));
+  EXPECT_THROW(nlohmann::json::parse(R"({"action": "pick", "object": "red cube", "arm": "up"})").get<SubTask>(), InputError);
+}
+
+TEST(TaskListTest, NameTablesGiveBothDirectionsForEveryValue) {
+  for (const auto& row : kActionNames) EXPECT_EQ(ParseAction(ActionName(row.value)), row.value) << row.name;
+  for (const auto& row : kRelationNames) EXPECT_EQ(ParseRelation(RelationName(row.value)), row.value) << row.name;
+  for (const auto& row : kArmNames) EXPECT_EQ(ParseArm(ArmName(row.value)), row.value) << row.name;
+  EXPECT_FALSE(ParseRelation("beside"));
+  EXPECT_FALSE(ParseArm("middle"));
+  EXPECT_EQ(OtherArm(Arm::kLeft), Arm::kRight);
+  EXPECT_EQ(NameList(kRelationNames), "on_top, left_of, right_of, in_front_of, behind or at");
+}
+
+}  // namespace
+}  // namespace kecra::vocab

@@ -1,13 +1,15 @@
 // Every Table 1 goal is satisfiable: a hand-written plan, derived from the family's steps (or
 // goal) and the operator's preferences by a small symbolic solver, reaches it in physics on the
 // layout of the family's first trial. Slip families run with their slip and re-plan what the slip
-// undid, as an operator's "pick it up again" would make the agent do.
+// undid, as an operator's "pick it up again" would make the agent do. The slips come from the
+// harness's conversion, the one every trial uses.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
 #include <iostream>
 
+#include "kecra/harness/cell.hpp"
 #include "kecra/motion/executor.hpp"
 #include "kecra/scenario/predicates.hpp"
 #include "kecra/scenario/table1.hpp"
@@ -70,18 +72,7 @@ class Table1PhysicsTest : public ::testing::Test {
     ApplyLayout(SampleLayout(s, *scene_, layout_seed), *scene_, state);
     state.StepFor(0.3);
     motion::Executor executor(*scene_);
-    std::vector<motion::SlipEvent> slips;
-    for (const Perturbation& p : s.perturbations) {
-      motion::SlipEvent e;
-      e.object = *scene_->FindObject(p.object);
-      e.mode = p.mode == SlipMode::kLoosen ? motion::SlipEvent::Mode::kLoosen : motion::SlipEvent::Mode::kDisplace;
-      if (p.during_pose) e.during_pose = *p.during_pose - 1;
-      e.at_time = p.at_time;
-      e.opening = p.opening;
-      e.duration = p.duration;
-      e.offset = p.offset;
-      slips.push_back(e);
-    }
+    const std::vector<motion::SlipEvent> slips = harness::SlipsOf(s, *scene_);
     const std::vector<Predicate> relations = RequiredRelations(s);
     for (std::size_t i = 0; i < relations.size(); ++i) {
       const Predicate& p = relations[i];

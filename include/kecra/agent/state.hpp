@@ -1,0 +1,119 @@
+// The agent's state: everything an episode has said, planned, executed and counted, in one typed
+// struct that is checkpointed whole after every step (with the world). Every review the operator
+// sees is built from it alone, so an interrupted, resumed or rewound thread shows exactly what an
+// uninterrupted one would. One JSON codec (to_json / from_json) writes and reads it.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "kecra/agent/episode.hpp"
+#include "kecra/llm/chat_model.hpp"
+#include "kecra/motion/executor.hpp"
+#include "kecra/vocab/pose.hpp"
+#include "kecra/vocab/task.hpp"
+
+namespace kecra::agent {
+
+// The version of the state's JSON layout; a checkpoint written with another one is refused with a
+// message (start a new thread) instead of being misread.
+inline constexpr int kAgentStateVersion = 2;
+
+// One visit of a node, for the episode record.
+struct NodeVisit {
+  std::string node;
+  int steps = 0;        // the paper's step count after the visit
+  std::string outcome;  // e.g. "2 tasks", "approved", "valid", "3 problems"
+};
+
+// One call of the language model.
+struct LlmCall {
+  std::string node;
+  std::vector<llm::ChatMessage> messages;
+  std::string answer;
+  std::string finish_reason;
+  std::int64_t prompt_tokens = 0;
+  std::int64_t completion_tokens = 0;
+  double latency_s = 0.0;
+  bool from_cache = false;
+};
+
+// One answer of the operator at a checkpoint (approvals are recorded but never prompted).
+struct AnswerRecord {
+  std::string node;      // confirm_tasks or confirm_poses
+  bool approved = false;
+  std::string correction;
+  bool ignored = false;  // an empty answer, asked again
+};
+
+// One execution: the poses that ran and what happened.
+struct ExecutionRecord {
+  std::vector<vocab::Pose> poses;
+  motion::ExecutionReport report;
+};
+
+// Where in the graph retrieval was asked (paper, section 3.3).
+enum class RetrievalPoint { kPlanTasks, kConfirmTasks, kConfirmPoses };
+inline constexpr EnumName<RetrievalPoint> kRetrievalPointNames[] = {{RetrievalPoint::kPlanTasks, "plan_tasks"},
+                                                                    {RetrievalPoint::kConfirmTasks, "confirm_tasks"},
+                                                                    {RetrievalPoint::kConfirmPoses, "confirm_poses"}};
+static_assert(IsCompleteTable(kRetrievalPointNames));
+
+// One retrieval: what was asked and the examples text it returned (empty: nothing found).
+struct RetrievalRecord {
+  RetrievalPoint point = RetrievalPoint::kPlanTasks;
+  std::string query;     // the instruction, or the correction at the confirm points
+  std::string examples;
+};
+
+// A Plan Tasks answer that did not parse, shown to the model again with its problems.
+struct TaskReask {
+  std::string answer;
+  std::vector<std::string> errors;
+};
+
+struct AgentState {
+  AgentMode mode = AgentMode::kKecra;
+  std::string instruction;
+  std::string environment;  // the latest environment description (re-perceived after each execution round)
+
+  std::vector<vocab::SubTask> tasks;   // the latest task list
+  std::vector<vocab::Pose> poses;      // the latest valid pose list (what Execute runs)
+  std::vector<std::string> task_feedback;  // the operator's task corrections, in order
+  std::vector<std::string> pose_feedback;  // the operator's corrections after executions
+  std::vector<std::string> task_examples;  // retrieved examples shown at Plan Tasks
+  std::vector<std::string> pose_examples;  // retrieved examples shown at Generate Poses
+
+  std::optional<TaskReask> task_reask;            // set while a malformed task answer is re-asked
+  std::vector<llm::ChatMessage> pose_conversation;  // Generate Poses and its Pose Fix turns
+  std::vector<vocab::PoseIssue> pose_issues;        // what is wrong with the last pose answer
+  std::vector<ExecutionRecord> executions;          // every execution, in order; the last feeds Confirm Poses
+
+  int steps = 0;             // the paper's steps: Plan Tasks, Confirm Tasks, Generate Poses, Confirm Poses visits
+  int fixes = 0;             // Pose Fix calls in the episode
+  int fixes_this_round = 0;  // Pose Fix calls since the last Generate Poses
+  int task_reasks = 0;       // re-asks since the last task correction
+  int task_round = 0;        // task corrections so far
+  int pose_round = 0;        // pose corrections so far
+
+  std::optional<EpisodeStatus> status;  // set when the episode ends
+  std::string detail;                   // why it ended, in words
+
+  // The record: what happened, for results and the knowledge graph.
+  std::vector<NodeVisit> visits;
+  std::vector<LlmCall> llm_calls;
+  std::vector<AnswerRecord> answers;
+  std::vector<std::string> validation_errors;  // task-list and pose problems, worded
+  std::vector<RetrievalRecord> retrievals;
+};
+
+void to_json(nlohmann::json& j, const AgentState& state);
+// Throws kecra::Error naming the field for a state this version cannot read (another layout
+// version, a missing or mistyped field).
+void from_json(const nlohmann::json& j, AgentState& state);
+
+}  // namespace kecra::agent

@@ -1,0 +1,51 @@
+// The chat model a trial or a session talks to, as the options name it: the offline reference
+// planner or an OpenAI-compatible server, optionally through the record/replay cache.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "kecra/llm/chat_model.hpp"
+#include "kecra/llm/response_cache.hpp"
+
+namespace kecra::harness {
+
+struct LlmSettings {
+  std::string backend = "reference";  // "reference" (offline planner) or "openai" (any OpenAI-compatible server)
+  std::string model;                  // the model name for openai (default gpt-4o)
+  std::string base_url;               // overrides OPENAI_BASE_URL (empty: the environment's, else OpenAI's)
+  std::filesystem::path cache_path;   // record/replay cache file (empty: no cache)
+  llm::CacheMode cache_mode = llm::CacheMode::kReadWrite;
+  std::uint64_t seed = 1;             // the reference planner's seed; sent to servers as `seed`
+};
+
+// Owns the model chain (backend, cache, caching decorator) for as long as it is used.
+class ChatBackend {
+ public:
+  // Builds what `settings` name. Replay never builds a backend (no server or key is needed) and
+  // needs a cache file. Throws InputError for an unknown backend, replay without a cache file or
+  // a missing key for OpenAI's own API; llm::CacheError for a cache file that cannot be used.
+  static std::unique_ptr<ChatBackend> Open(const LlmSettings& settings);
+  // Any other chat model (a test double, a custom backend), sending `model_name` and `seed`.
+  static std::unique_ptr<ChatBackend> Wrap(std::unique_ptr<llm::ChatModel> model, std::string model_name, std::uint64_t seed);
+
+  // The model to call.
+  llm::ChatModel& model() { return *chat_; }
+  // The model name sent in requests ("reference-planner-v1", "gpt-4o", ...).
+  const std::string& model_name() const { return model_name_; }
+  // The seed sent with every request (the reference planner's seed).
+  std::uint64_t seed() const { return seed_; }
+  // For records, e.g. "reference planner (seed 1)" or "openai gpt-4o at http://... (cache replay)".
+  std::string Describe() const { return chat_->Describe(); }
+
+ private:
+  ChatBackend() = default;
+  std::unique_ptr<llm::ResponseCache> cache_;
+  std::unique_ptr<llm::ChatModel> chat_;
+  std::string model_name_;
+  std::uint64_t seed_ = 1;
+};
+
+}  // namespace kecra::harness

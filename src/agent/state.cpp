@@ -1,0 +1,113 @@
+#include "kecra/agent/state.hpp"
+
+#include "kecra/core/error.hpp"
+
+namespace kecra::agent {
+namespace {
+
+using nlohmann::json;
+
+// An enum from its name in `table`; throws InputError naming the field and the choices.
+template <typename Enum, std::size_t N>
+Enum EnumFrom(const json& j, const char* field, const EnumName<Enum> (&table)[N]) {
+  const std::string name = j.at(field).get<std::string>();
+  if (const auto value = ValueOf(table, name)) return *value;
+  throw InputError(std::string("\"") + field + "\" is '" + name + "'; expected " + NameList(table));
+}
+
+}  // namespace
+
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(NodeVisit, node, steps, outcome)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(LlmCall, node, messages, answer, finish_reason, prompt_tokens, completion_tokens, latency_s,
+                                   from_cache)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(AnswerRecord, node, approved, correction, ignored)
+
+void to_json(json& j, const ExecutionRecord& e) { j = {{"poses", e.poses}, {"report", e.report}}; }
+void from_json(const json& j, ExecutionRecord& e) {
+  e.poses = j.at("poses").get<std::vector<vocab::Pose>>();
+  e.report = j.at("report").get<motion::ExecutionReport>();
+}
+
+void to_json(json& j, const RetrievalRecord& r) {
+  j = {{"point", NameOf(kRetrievalPointNames, r.point)}, {"query", r.query}, {"examples", r.examples}};
+}
+void from_json(const json& j, RetrievalRecord& r) {
+  r.point = EnumFrom(j, "point", kRetrievalPointNames);
+  r.query = j.at("query").get<std::string>();
+  r.examples = j.at("examples").get<std::string>();
+}
+
+void to_json(json& j, const AgentState& s) {
+  j = {{"state_version", kAgentStateVersion},
+       {"mode", AgentModeName(s.mode)},
+       {"instruction", s.instruction},
+       {"environment", s.environment},
+       {"tasks", s.tasks},
+       {"poses", s.poses},
+       {"task_feedback", s.task_feedback},
+       {"pose_feedback", s.pose_feedback},
+       {"task_examples", s.task_examples},
+       {"pose_examples", s.pose_examples},
+       {"pose_conversation", s.pose_conversation},
+       {"pose_issues", s.pose_issues},
+       {"executions", s.executions},
+       {"steps", s.steps},
+       {"fixes", s.fixes},
+       {"fixes_this_round", s.fixes_this_round},
+       {"task_reasks", s.task_reasks},
+       {"task_round", s.task_round},
+       {"pose_round", s.pose_round},
+       {"detail", s.detail},
+       {"visits", s.visits},
+       {"llm_calls", s.llm_calls},
+       {"answers", s.answers},
+       {"validation_errors", s.validation_errors},
+       {"retrievals", s.retrievals}};
+  j["task_reask"] = s.task_reask ? json{{"answer", s.task_reask->answer}, {"errors", s.task_reask->errors}} : json(nullptr);
+  j["status"] = s.status ? json(EpisodeStatusName(*s.status)) : json(nullptr);
+}
+
+void from_json(const json& j, AgentState& s) {
+  const int version = j.value("state_version", 1);
+  if (version != kAgentStateVersion) {
+    throw Error("the agent state has layout version " + std::to_string(version) + "; this kecra reads version " +
+                std::to_string(kAgentStateVersion) + " (the thread was written by another version: start a new thread)");
+  }
+  try {
+    s.mode = EnumFrom(j, "mode", kAgentModeNames);
+    s.instruction = j.at("instruction").get<std::string>();
+    s.environment = j.at("environment").get<std::string>();
+    s.tasks = j.at("tasks").get<std::vector<vocab::SubTask>>();
+    s.poses = j.at("poses").get<std::vector<vocab::Pose>>();
+    s.task_feedback = j.at("task_feedback").get<std::vector<std::string>>();
+    s.pose_feedback = j.at("pose_feedback").get<std::vector<std::string>>();
+    s.task_examples = j.at("task_examples").get<std::vector<std::string>>();
+    s.pose_examples = j.at("pose_examples").get<std::vector<std::string>>();
+    s.task_reask.reset();
+    if (!j.at("task_reask").is_null()) {
+      s.task_reask = TaskReask{j["task_reask"].at("answer").get<std::string>(),
+                               j["task_reask"].at("errors").get<std::vector<std::string>>()};
+    }
+    s.pose_conversation = j.at("pose_conversation").get<std::vector<llm::ChatMessage>>();
+    s.pose_issues = j.at("pose_issues").get<std::vector<vocab::PoseIssue>>();
+    s.executions = j.at("executions").get<std::vector<ExecutionRecord>>();
+    s.steps = j.at("steps").get<int>();
+    s.fixes = j.at("fixes").get<int>();
+    s.fixes_this_round = j.at("fixes_this_round").get<int>();
+    s.task_reasks = j.at("task_reasks").get<int>();
+    s.task_round = j.at("task_round").get<int>();
+    s.pose_round = j.at("pose_round").get<int>();
+    s.status.reset();
+    if (!j.at("status").is_null()) s.status = EnumFrom(j, "status", kEpisodeStatusNames);
+    s.detail = j.at("detail").get<std::string>();
+    s.visits = j.at("visits").get<std::vector<NodeVisit>>();
+    s.llm_calls = j.at("llm_calls").get<std::vector<LlmCall>>();
+    s.answers = j.at("answers").get<std::vector<AnswerRecord>>();
+    s.validation_errors = j.at("validation_errors").get<std::vector<std::string>>();
+    s.retrievals = j.at("retrievals").get<std::vector<RetrievalRecord>>();
+  } catch (const json::exception& e) {
+    throw Error(std::string("the agent state cannot be read: ") + e.what());
+  }
+}
+
+}  // namespace kecra::agent

@@ -1,0 +1,51 @@
+#include "kecra/harness/chat_backend.hpp"
+
+#include "kecra/core/error.hpp"
+#include "kecra/llm/openai_client.hpp"
+#include "kecra/planner/reference_planner.hpp"
+
+namespace kecra::harness {
+namespace {
+
+constexpr const char* kDefaultOpenAiModel = "gpt-4o";
+
+std::unique_ptr<llm::ChatModel> MakeBackend(const LlmSettings& s) {
+  if (s.backend == "reference") return planner::MakeReferencePlanner(s.seed);
+  llm::OpenAiConfig config = llm::OpenAiConfig::FromEnvironment();
+  if (!s.base_url.empty()) config.base_url = s.base_url;
+  config.RequireKey();
+  return std::make_unique<llm::OpenAiChatModel>(config);
+}
+
+}  // namespace
+
+std::unique_ptr<ChatBackend> ChatBackend::Open(const LlmSettings& s) {
+  if (s.backend != "reference" && s.backend != "openai") {
+    throw InputError("unknown --llm '" + s.backend + "'; use reference or openai");
+  }
+  const bool replay = s.cache_mode == llm::CacheMode::kReplay;
+  if (replay && s.cache_path.empty()) throw InputError("--cache-mode replay needs --cache FILE");
+  std::unique_ptr<ChatBackend> out(new ChatBackend());
+  out->seed_ = s.seed;
+  out->model_name_ = s.backend == "openai" ? (s.model.empty() ? kDefaultOpenAiModel : s.model) : planner::kReferencePlannerModel;
+  std::unique_ptr<llm::ChatModel> backend = replay ? nullptr : MakeBackend(s);
+  if (s.cache_path.empty()) {
+    out->chat_ = std::move(backend);
+  } else {
+    out->cache_ = llm::ResponseCache::Open(s.cache_path);
+    out->chat_ = std::make_unique<llm::CachingChatModel>(std::move(backend), out->cache_.get(), s.cache_mode);
+  }
+  return out;
+}
+
+std::unique_ptr<ChatBackend> ChatBackend::Wrap(std::unique_ptr<llm::ChatModel> model, std::string model_name,
+                                               std::uint64_t seed) {
+  if (!model) throw InputError("ChatBackend::Wrap: no chat model");
+  std::unique_ptr<ChatBackend> out(new ChatBackend());
+  out->chat_ = std::move(model);
+  out->model_name_ = std::move(model_name);
+  out->seed_ = seed;
+  return out;
+}
+
+}  // namespace kecra::harness

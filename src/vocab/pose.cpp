@@ -1,0 +1,163 @@
+#include "kecra/vocab/pose.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "kecra/core/error.hpp"
+#include "kecra/core/units.hpp"
+
+namespace kecra::vocab {
+namespace {
+
+std::string PoseLabel(int index) { return "pose " + std::to_string(index); }
+
+// "pose 3 (right arm)" for validation kinds, "pose 3" otherwise.
+std::string Label(const PoseIssue& issue) {
+  std::string label = PoseLabel(issue.index);
+  if (issue.arm) label += std::string(" (") + ArmName(*issue.arm) + " arm)";
+  return label;
+}
+
+double Value(const PoseIssue& issue, std::size_t i) { return i < issue.values.size() ? issue.values[i] : 0.0; }
+
+}  // namespace
+
+Transform Pose::TargetInBase() const { return MakeTransform(position, RotationFromRpy(rpy.x(), rpy.y(), rpy.z())); }
+
+std::vector<double> Pose::ToValues() const {
+  return {position.x(), position.y(), position.z(), rpy.x(), rpy.y(), rpy.z(), arm == Arm::kLeft ? 1.0 : 0.0,
+          gripper_closed ? 1.0 : 0.0};
+}
+
+void to_json(nlohmann::json& j, const Pose& pose) { j = pose.ToValues(); }
+
+void from_json(const nlohmann::json& j, Pose& pose) {
+  const PoseListParse parse = ParsePoseList(nlohmann::json::array({j}).dump());
+  if (!parse.ok()) throw InputError("malformed pose " + j.dump() + ": " + parse.issues.front().Text());
+  pose = parse.poses.front();
+}
+
+std::string PoseIssue::Text() const {
+  const std::string label = Label(*this);
+  switch (kind) {
+    case PoseIssueKind::kNotJson: return "the pose list is not valid JSON: " + detail;
+    case PoseIssueKind::kNotAList:
+      return "the pose list must be a JSON array of [x, y, z, roll, pitch, yaw, arm, gripper] arrays, got " + detail;
+    case PoseIssueKind::kEmptyList: return "the pose list is empty";
+    case PoseIssueKind::kWrongShape:
+      return label + " must have 8 numbers [x, y, z, roll, pitch, yaw, arm, gripper], got " + detail;
+    case PoseIssueKind::kNotANumber: return label + " value " + std::to_string(value) + " is not a number: " + detail;
+    case PoseIssueKind::kValueNotFinite: return label + " value " + std::to_string(value) + " is not finite";
+    case PoseIssueKind::kBadArm: return label + ": arm must be 0 (right) or 1 (left), got " + detail;
+    case PoseIssueKind::kBadGripper: return label + ": gripper must be 0 (open) or 1 (closed), got " + detail;
+    case PoseIssueKind::kNonFinitePose: return label + ": values must be finite numbers";
+    case PoseIssueKind::kBelowTable:
+      return label + ": z = " + std::to_string(Value(*this, 0)) + " m puts the TCP " + Cm(Value(*this, 1)) +
+             " cm below the lowest allowed height (table top + " + Cm(Value(*this, 2)) + " cm)";
+    case PoseIssueKind::kOutsideWorkspace:
+      return label + ": (" + std::to_string(Value(*this, 0)) + ", " + std::to_string(Value(*this, 1)) + ", " +
+             std::to_string(Value(*this, 2)) + ") is outside the arm's workspace: " + Cm(Value(*this, 3)) +
+             " cm from the shoulder, workspace " + Cm(Value(*this, 4)) + " cm to " + Cm(Value(*this, 5)) + " cm";
+    case PoseIssueKind::kNoIkSolution: return label + ": no inverse-kinematics solution within joint limits: " + detail;
+    case PoseIssueKind::kTrackingFailure:
+      return PoseLabel(index) + ": the " + (arm ? ArmName(*arm) : "?") + " arm cannot follow the straight path at " +
+             std::to_string(static_cast<int>(100 * Value(*this, 0))) + "% of the segment: " + detail;
+    case PoseIssueKind::kSimulation: return detail;
+  }
+  return detail;
+}
+
+void to_json(nlohmann::json& j, const PoseIssue& issue) {
+  j = {{"kind", NameOf(kPoseIssueKindNames, issue.kind)}, {"index", issue.index}, {"value", issue.value},
+       {"values", issue.values}, {"detail", issue.detail}, {"text", issue.Text()}};
+  j["arm"] = issue.arm ? nlohmann::json(ArmName(*issue.arm)) : nlohmann::json(nullptr);
+}
+
+void from_json(const nlohmann::json& j, PoseIssue& issue) {
+  const std::string kind = j.at("kind").get<std::string>();
+  const auto parsed = ValueOf(kPoseIssueKindNames, kind);
+  if (!parsed) throw InputError("unknown pose issue kind '" + kind + "'; expected " + NameList(kPoseIssueKindNames));
+  issue.kind = *parsed;
+  issue.index = j.at("index").get<int>();
+  issue.value = j.value("value", 0);
+  issue.values = j.value("values", std::vector<double>{});
+  issue.detail = j.value("detail", "");
+  issue.arm.reset();
+  if (j.contains("arm") && j["arm"].is_string()) issue.arm = ParseArm(j["arm"].get<std::string>());
+}
+
+PoseListParse ParsePoseList(std::string_view json_text) {
+  PoseListParse parse;
+  nlohmann::json document;
+  try {
+    document = nlohmann::json::parse(json_text);
+  } catch (const nlohmann::json::parse_error& e) {
+    parse.issues.push_back({PoseIssueKind::kNotJson, -1, std::nullopt, 0, {}, e.what()});
+    return parse;
+  }
+  if (document.is_object() && document.contains("poses")) document = document["poses"];
+  if (!document.is_array()) {
+    parse.issues.push_back({PoseIssueKind::kNotAList, -1, std::nullopt, 0, {}, document.type_name()});
+    return parse;
+  }
+  if (document.empty()) parse.issues.push_back({PoseIssueKind::kEmptyList, -1, std::nullopt, 0, {}, ""});
+  for (std::size_t i = 0; i < document.size(); ++i) {
+    const int index = static_cast<int>(i);
+    const nlohmann::json& item = document[i];
+    if (!item.is_array() || item.size() != 8) {
+      parse.issues.push_back({PoseIssueKind::kWrongShape, index, std::nullopt, 0, {},
+                              item.is_array() ? std::to_string(item.size()) + " values" : std::string(item.type_name())});
+      continue;
+    }
+    double v[8];
+    bool numeric = true;
+    for (int k = 0; k < 8; ++k) {
+      if (!item[k].is_number()) {
+        parse.issues.push_back({PoseIssueKind::kNotANumber, index, std::nullopt, k + 1, {}, item[k].dump()});
+        numeric = false;
+        break;
+      }
+      v[k] = item[k].get<double>();
+      if (!std::isfinite(v[k])) {
+        parse.issues.push_back({PoseIssueKind::kValueNotFinite, index, std::nullopt, k + 1, {}, ""});
+        numeric = false;
+        break;
+      }
+    }
+    if (!numeric) continue;
+    if (v[6] != 0.0 && v[6] != 1.0) {
+      parse.issues.push_back({PoseIssueKind::kBadArm, index, std::nullopt, 7, {}, item[6].dump()});
+      continue;
+    }
+    if (v[7] != 0.0 && v[7] != 1.0) {
+      parse.issues.push_back({PoseIssueKind::kBadGripper, index, std::nullopt, 8, {}, item[7].dump()});
+      continue;
+    }
+    Pose pose;
+    pose.position = Vec3(v[0], v[1], v[2]);
+    pose.rpy = Vec3(v[3], v[4], v[5]);
+    pose.arm = v[6] == 1.0 ? Arm::kLeft : Arm::kRight;
+    pose.gripper_closed = v[7] == 1.0;
+    parse.poses.push_back(pose);
+  }
+  return parse;
+}
+
+std::string FormatPoseList(const std::vector<Pose>& poses) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(4) << "[";
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const auto values = poses[i].ToValues();
+    out << (i ? ",\n " : "") << "[";
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      if (k >= 6) out << (k ? ", " : "") << static_cast<int>(values[k]);
+      else out << (k ? ", " : "") << values[k];
+    }
+    out << "]";
+  }
+  out << "]";
+  return out.str();
+}
+
+}  // namespace kecra::vocab

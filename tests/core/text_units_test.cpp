@@ -1,0 +1,50 @@
+// The shared text helpers, units and enum name tables.
+#include <gtest/gtest.h>
+
+#include "kecra/core/enum_names.hpp"
+#include "kecra/core/text.hpp"
+#include "kecra/core/units.hpp"
+
+namespace kecra {
+namespace {
+
+enum class Colour { kRed, kGreen, kBlue };
+constexpr EnumName<Colour> kColourNames[] = {{Colour::kRed, "red"}, {Colour::kGreen, "green"}, {Colour::kBlue, "blue"}};
+static_assert(IsCompleteTable(kColourNames));
+constexpr EnumName<Colour> kOutOfOrder[] = {{Colour::kGreen, "green"}, {Colour::kRed, "red"}};
+static_assert(!IsCompleteTable(kOutOfOrder));
+constexpr EnumName<Colour> kTwice[] = {{Colour::kRed, "red"}, {Colour::kGreen, "red"}};
+static_assert(!IsCompleteTable(kTwice));
+
+TEST(EnumNamesTest, BothDirectionsAndTheListForMessages) {
+  EXPECT_STREQ(NameOf(kColourNames, Colour::kBlue), "blue");
+  EXPECT_EQ(ValueOf(kColourNames, "green"), Colour::kGreen);
+  EXPECT_FALSE(ValueOf(kColourNames, "Green"));  // exact spelling
+  EXPECT_FALSE(ValueOf(kColourNames, ""));
+  EXPECT_STREQ(NameOf(kOutOfOrder, Colour::kBlue), "?");
+  EXPECT_EQ(NameList(kColourNames), "red, green or blue");
+  EXPECT_EQ(NameList(kColourNames, ", "), "red, green, blue");
+}
+
+TEST(TextTest, WordsTrimLowerJoin) {
+  EXPECT_EQ(Words("Put the RED cube on top-of the blue_cube, 5 cm!"),
+            (std::vector<std::string>{"put", "the", "red", "cube", "on", "top", "of", "the", "blue", "cube", "5", "cm"}));
+  EXPECT_TRUE(Words(" \t,;").empty());
+  EXPECT_EQ(Words("caf\xc3\xa9 au lait"), (std::vector<std::string>{"caf", "au", "lait"}));  // non-ASCII separates
+  EXPECT_EQ(Trim("  \t approve \r\n"), "approve");
+  EXPECT_EQ(Trim(" \n "), "");
+  EXPECT_EQ(Lower("Blue CUBE 3"), "blue cube 3");
+  EXPECT_EQ(Join({"a", "b", "c"}), "a, b, c");
+  EXPECT_EQ(Join({}, "; "), "");
+}
+
+TEST(UnitsTest, CentimetresAndDegreesForPeople) {
+  EXPECT_EQ(Cm(0.0312), "3.1");
+  EXPECT_EQ(Cm(-0.005), "-0.5");
+  EXPECT_EQ(Deg(kPi / 4), "45.0");
+  EXPECT_EQ(Deg(kPi, 0), "180");
+  EXPECT_DOUBLE_EQ(Radians(Degrees(1.25)), 1.25);
+}
+
+}  // namespace
+}  // namespace kecra

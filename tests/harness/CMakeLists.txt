@@ -1,0 +1,6 @@
+kecra_add_test(harness_test SOURCES harness_test.cpp LIBS kecra_harness kecra_planner LABELS physics)
+
+# Every Table 1 goal is reached by a hand-written plan in physics (one layout per family).
+kecra_add_test(table1_physics_test SOURCES table1_physics_test.cpp
+               LIBS kecra_harness kecra_scenario kecra_motion LABELS physics)
+target_include_directories(table1_physics_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/motion)
