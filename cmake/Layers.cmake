@@ -16,7 +16,7 @@ set(KECRA_LAYER_perception "render")
 set(KECRA_LAYER_planner "core;llm")
 set(KECRA_LAYER_agent "dialogue;graph;llm;perception;render;motion;vocab;sim")
 set(KECRA_LAYER_operators "dialogue;graph;scenario;sim;vocab")
-set(KECRA_LAYER_harness "agent;operators;scenario;llm;graph;planner;perception")
+set(KECRA_LAYER_harness "agent;operators;scenario;motion;llm;graph;planner;perception")
 set(KECRA_LAYER_cli "harness;agent;operators;planner;render;motion;scenario;perception;llm")
 set(KECRA_AGENT_MUST_NOT_REACH "scenario;operators;harness;planner")
 

@@ -10,9 +10,15 @@ import os
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
-# Default layout (world, m): x forward, y left.
+# Listed layout (world, m): x forward, y left. Trials draw their own layout from the arms' zones
+# (scene.randomize draw: zones); the listed positions only say which objects are drawn, and SIDE
+# gives each family's side pattern: which of its cubes share a side and which sit on opposite
+# sides, whichever side each ends up on.
 POS = {"red": (0.50, -0.475), "blue": (0.60, -0.40), "green": (0.70, 0.50), "purple": (0.50, 0.40)}
 SIDE = {"red": "right", "blue": "right", "green": "left", "purple": "left"}
+# Families marked here want an ambiguous word read against the system prompt's own convention
+# ("in front of" = farther from the arms); reports count them apart.
+AGAINST_CONVENTION = {"green_in_front_of_purple", "red_in_front_of_blue"}
 
 # Relation words of an instruction -> how the goal is built. Ambiguous words take their meaning
 # from the family's preferences.
@@ -29,18 +35,16 @@ VERBS_ON = ["put", "place", "set", "stack"]
 VERBS_BY = ["put", "place", "move", "set"]
 GERUND = {"put": "putting", "place": "placing", "set": "setting", "stack": "stacking", "move": "moving"}
 PARTICIPLE = {"put": "put", "place": "placed", "set": "set", "stack": "stacked", "move": "moved"}
-SIDE_WORDS = {"right": ["on the right", "on the right-hand side", "on the right arm's side"],
-              "left": ["on the left", "on the left-hand side", "on the left arm's side"]}
 
 SINGLE = [
     "Put the {A} {P} the {B}.",
     "Pick up the {A} and place it {P} the {B}.",
     "{Pc} the {B}: that is where the {A} goes.",
-    "Take the {A}, which is {sA}, and set it {P} the {B}.",
+    "Take the {A}, which belongs {P} the {B}, and set it there.",
     "First grab the {A}, then move it {P} the {B}.",
     "Could you move the {A} so that it ends up {P} the {B}?",
     "The {A} should go {P} the {B}.",
-    "Place the {A} {P} the {B} that sits {sB}.",
+    "Move the {A} {P} the {B}, please.",
     "I'd like the {A} {P} the {B}, please.",
     "Grab the {A}; once you have it, put it {P} the {B}.",
 ]
@@ -82,8 +86,7 @@ def single_variants(index, a, word, b):
         template = SINGLE[(index * 3 + k * 3) % len(SINGLE)]
         syn = WORDS[word][(index + k) % len(WORDS[word])]
         block = k == 2
-        text = template.format(A=name(a, block), B=name(b, block), P=syn, Pc=cap(syn),
-                               sA=SIDE_WORDS[SIDE[a]][(index + k) % 3], sB=SIDE_WORDS[SIDE[b]][(index + k) % 3])
+        text = template.format(A=name(a, block), B=name(b, block), P=syn, Pc=cap(syn))
         out.append(text)
     return out
 
@@ -135,10 +138,10 @@ def long_variants(index, steps):
             text = "Could you " + c(0) + "".join(" and afterwards " + c(i) for i in range(1, n)) + "?"
         elif kind == "once":
             text = cap(c(1, False)) + " once you have " + c(0, form="participle") + "."
-        else:  # relative clause on the first object
+        else:  # a relative clause on the first object
             a, word, b = steps[0]
-            first = "Take the %s, which is %s, and %s" % (name(a), SIDE_WORDS[SIDE[a]][index % 3],
-                                                           clause(steps[0], index, k, 0, False, None).split(" ", 1)[0])
+            first = "Take the %s, which is the one to move first, and %s" % (
+                name(a), clause(steps[0], index, k, 0, False, None).split(" ", 1)[0])
             syn = WORDS[word][(index + k) % len(WORDS[word])]
             text = first + " it %s the %s; then " % (syn, name(b)) + "; then ".join(c(i) for i in range(1, n)) + "."
         if text not in out:
@@ -148,7 +151,10 @@ def long_variants(index, steps):
     return out
 
 
-def yaml_prefs(prefs):
+def yaml_prefs(prefs, fam):
+    prefs = dict(prefs)
+    if fam in AGAINST_CONVENTION:
+        prefs["against_convention"] = "true"
     if not prefs:
         return ""
     body = ", ".join("%s: %s" % (k, v) for k, v in prefs.items())
@@ -162,8 +168,30 @@ SCENE = """scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-%s  randomize: {jitter: 0.02, min_separation: 0.08}
-"""
+%s  randomize:
+    draw: zones
+    min_separation: 0.09
+%s"""
+
+
+def sides(steps):
+    """The side pattern of a family's cubes: same_side / opposite_sides pairs (YAML lines)."""
+    cubes = []
+    for a, _, b in steps:
+        for c in (a, b):
+            if c not in cubes:
+                cubes.append(c)
+    same, opposite = [], []
+    for i in range(len(cubes)):
+        for j in range(i + 1, len(cubes)):
+            pair = "[%s_cube, %s_cube]" % (cubes[i], cubes[j])
+            (same if SIDE[cubes[i]] == SIDE[cubes[j]] else opposite).append(pair)
+    text = ""
+    if same:
+        text += "    same_side: [%s]\n" % ", ".join(same)
+    if opposite:
+        text += "    opposite_sides: [%s]\n" % ", ".join(opposite)
+    return text
 DISTRACTORS = """    beer_can: {position: [0.85, 0.0]}
     gear: {position: [0.85, 0.15], yaw: 0.3}
 """
@@ -208,9 +236,9 @@ def write(category, index, fam, steps, prefs, note, slip=None, distractors=False
     text = "# Table 1, %s: %s\n" % (category, note)
     text += "name: %s\ncategory: %s\nfamily: %s\n" % (name_, category, fam)
     text += "description: \"%s\"\n" % variants[0]
-    text += yaml_prefs(prefs)
+    text += yaml_prefs(prefs, fam)
     text += "instructions:\n" + "".join('  - "%s"\n' % v for v in variants)
-    text += SCENE % (DISTRACTORS if distractors else "")
+    text += SCENE % (DISTRACTORS if distractors else "", sides(steps) + ("" if distractors else "    distractors: 0.25\n"))
     if category == "long_horizon":
         text += "steps:\n" + "".join("  - %s\n" % predicate(a, w, b, prefs) for (a, w, b) in steps)
     text += "goal:\n" + "".join("  - %s\n" % g for g in goal)
@@ -230,10 +258,10 @@ def write(category, index, fam, steps, prefs, note, slip=None, distractors=False
 L, R, F, B = "left_of", "right_of", "in_front_of", "behind"
 
 SINGLE_ARM = [
-    ("red_on_blue", [("red", "on_top", "blue")], {}, "stack with the right arm"),
-    ("blue_on_red", [("blue", "on_top", "red")], {}, "stack with the right arm"),
-    ("green_on_purple", [("green", "on_top", "purple")], {}, "stack with the left arm"),
-    ("purple_on_green", [("purple", "on_top", "green")], {}, "stack with the left arm"),
+    ("red_on_blue", [("red", "on_top", "blue")], {}, "stack with one arm"),
+    ("blue_on_red", [("blue", "on_top", "red")], {}, "stack with one arm"),
+    ("green_on_purple", [("green", "on_top", "purple")], {}, "stack with one arm"),
+    ("purple_on_green", [("purple", "on_top", "green")], {}, "stack with one arm"),
     ("red_beside_blue", [("red", "beside", "blue")], {"beside": L}, "'beside' means left of to this operator"),
     ("green_beside_purple", [("green", "beside", "purple")], {"beside": R}, "'beside' means right of to this operator"),
     ("red_next_to_blue", [("red", "next_to", "blue")], {"next_to": R, "next_to_distance": 0.08}, "'next to' means 8 cm to the right"),
@@ -256,14 +284,14 @@ SINGLE_ARM = [
 ]
 
 CROSS_ARM = [
-    ("red_on_purple", [("red", "on_top", "purple")], {}, "right arm hands the red cube to the left arm"),
-    ("red_on_green", [("red", "on_top", "green")], {}, "right-to-left handover"),
-    ("blue_on_purple", [("blue", "on_top", "purple")], {}, "right-to-left handover"),
-    ("blue_on_green", [("blue", "on_top", "green")], {}, "right-to-left handover"),
-    ("green_on_red", [("green", "on_top", "red")], {}, "left-to-right handover"),
-    ("green_on_blue", [("green", "on_top", "blue")], {}, "left-to-right handover"),
-    ("purple_on_red", [("purple", "on_top", "red")], {}, "left-to-right handover"),
-    ("purple_on_blue", [("purple", "on_top", "blue")], {}, "left-to-right handover"),
+    ("red_on_purple", [("red", "on_top", "purple")], {}, "one arm hands the red cube to the other"),
+    ("red_on_green", [("red", "on_top", "green")], {}, "a handover"),
+    ("blue_on_purple", [("blue", "on_top", "purple")], {}, "a handover"),
+    ("blue_on_green", [("blue", "on_top", "green")], {}, "a handover"),
+    ("green_on_red", [("green", "on_top", "red")], {}, "a handover"),
+    ("green_on_blue", [("green", "on_top", "blue")], {}, "a handover"),
+    ("purple_on_red", [("purple", "on_top", "red")], {}, "a handover"),
+    ("purple_on_blue", [("purple", "on_top", "blue")], {}, "a handover"),
     ("red_beside_purple", [("red", "beside", "purple")], {"beside": L}, "handover; 'beside' means left of"),
     ("blue_beside_green", [("blue", "beside", "green")], {"beside": R}, "handover; 'beside' means right of"),
     ("green_beside_blue", [("green", "beside", "blue")], {"beside": L}, "handover; 'beside' means left of"),
@@ -295,21 +323,21 @@ LONG_HORIZON = [
     ("red_beside_blue_then_green_on_red", [("red", "beside", "blue"), ("green", "on_top", "red")], {"beside": L}, "both",
      "'beside' means left of; green goes where red ended"),
     ("green_on_purple_then_red_on_green", [("green", "on_top", "purple"), ("red", "on_top", "green")], {}, [stack("purple", "green", "red")],
-     "a tower on the left"),
+     "a tower on one side"),
     ("purple_on_green_then_blue_on_purple", [("purple", "on_top", "green"), ("blue", "on_top", "purple")], {}, [stack("green", "purple", "blue")],
-     "a tower on the left"),
+     "a tower on one side"),
     ("red_on_purple_then_next_to_blue", [("red", "on_top", "purple"), ("red", "next_to", "blue")], {"next_to": R}, None,
      "two handovers; 'next to' means right of"),
     ("blue_on_red_then_right_of_green", [("blue", "on_top", "red"), ("blue", "right_of", "green")], {}, None,
      "the second step starts from the top of red"),
     ("green_on_blue_then_purple_on_green", [("green", "on_top", "blue"), ("purple", "on_top", "green")], {}, [stack("blue", "green", "purple")],
-     "two left-to-right handovers, a tower on the right"),
+     "two handovers, a tower"),
     ("red_left_of_blue_then_blue_on_red", [("red", "left_of", "blue"), ("blue", "on_top", "red")], {}, "last",
      "blue goes onto red where the first step left it"),
     ("purple_beside_green_then_red_on_purple", [("purple", "beside", "green"), ("red", "on_top", "purple")], {"beside": R}, "both",
      "'beside' means right of; then a handover onto purple"),
     ("red_on_purple_then_blue_on_red", [("red", "on_top", "purple"), ("blue", "on_top", "red")], {}, [stack("purple", "red", "blue")],
-     "two right-to-left handovers"),
+     "two handovers"),
     ("green_in_front_of_purple_then_blue_on_green", [("green", "in_front_of", "purple"), ("blue", "on_top", "green")], {"in_front_of": F}, "both",
      "'in front of' means farther out; then a handover"),
     ("blue_next_to_red_then_green_on_blue", [("blue", "next_to", "red"), ("green", "on_top", "blue")], {"next_to": F}, "both",
@@ -317,7 +345,7 @@ LONG_HORIZON = [
     ("green_on_blue_then_beside_purple", [("green", "on_top", "blue"), ("green", "beside", "purple")], {"beside": L}, None,
      "two handovers; 'beside' means left of"),
     ("blue_on_red_then_purple_behind_green", [("blue", "on_top", "red"), ("purple", "behind", "green")], {}, "both",
-     "two single-arm steps, one per arm"),
+     "two single-arm steps, one per side"),
     ("red_right_of_blue_then_purple_on_red", [("red", "right_of", "blue"), ("purple", "on_top", "red")], {}, "both",
      "purple goes where red ended, via a handover"),
     ("purple_on_red_then_in_front_of_blue", [("purple", "on_top", "red"), ("purple", "in_front_of", "blue")], {}, None,
@@ -327,9 +355,9 @@ LONG_HORIZON = [
     ("green_on_blue_then_red_on_purple", [("green", "on_top", "blue"), ("red", "on_top", "purple")], {}, "both",
      "two crossing handovers"),
     ("blue_on_red_then_purple_on_green", [("blue", "on_top", "red"), ("purple", "on_top", "green")], {}, "both",
-     "one stack per arm"),
+     "one stack per side"),
     ("red_next_to_purple_then_green_on_red", [("red", "next_to", "purple"), ("green", "on_top", "red")], {"next_to": F}, "both",
-     "'next to' means farther out; green goes onto red on the left"),
+     "'next to' means farther out; green goes onto red"),
     ("green_on_blue_then_behind_purple", [("green", "on_top", "blue"), ("green", "behind", "purple")], {}, None,
      "two handovers; slip during the first transport"),
 ]

@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "kecra/core/error.hpp"
 #include "kecra/core/stable_hash.hpp"
+#include "kecra/core/text.hpp"
 #include "kecra/core/units.hpp"
 #include "kecra/harness/trial.hpp"
 #include "kecra/scenario/table1.hpp"
@@ -75,7 +76,12 @@ class TrialCommand final : public Command {
     if (r.thread_id != r.label) std::cout << "thread: " << r.thread_id << "\n";
     std::cout << "perception: " << r.perception.true_positives << " of " << r.perception.objects.size()
               << " objects located, " << r.perception.false_positives << " false detections, mean error "
-              << Cm(r.perception.mean_position_error_m) << " cm\n";
+              << Cm(r.perception.mean_position_error_m) << " cm";
+    std::vector<std::string> missed;
+    for (const auto& object : r.perception.objects) {
+      if (!object.correct) missed.push_back(object.query + (object.detected ? " (misplaced)" : " (not found)"));
+    }
+    std::cout << (missed.empty() ? "" : "; wrong: " + Join(missed)) << "\n";
     std::cout << "goal:\n";
     for (const auto& verdict : r.verdicts) {
       std::cout << "  [" << (verdict.holds ? "ok" : "FAIL") << "] " << verdict.predicate << ": " << verdict.reason << "\n";

@@ -60,7 +60,7 @@ render::Renderer& Workbench::RendererFor(int width, int height) {
 // ---------------------------------------------------------------- Cell
 
 Cell::Cell(Workbench& bench, const scenario::Scenario& s, std::uint64_t layout_seed, const CellOptions& options)
-    : bench_(bench), scenario_(s), oracle_perception_(options.oracle_perception) {
+    : bench_(bench), scenario_(s), oracle_perception_(options.oracle_perception), steps_(s, bench.scene()) {
   const sim::SceneModel& scene = bench.scene();
   world_ = std::make_unique<sim::SceneState>(scene);
   const auto layout = scenario::SampleLayout(s, scene, layout_seed);
@@ -85,15 +85,20 @@ Cell::Cell(Workbench& bench, const scenario::Scenario& s, std::uint64_t layout_s
   config.queries = objects_;
   config.image_dir = options.image_dir;
   config.executor = options.executor;
+  config.executor.on_frame = [this, also = options.executor.on_frame](const sim::SceneState& state) {
+    steps_.Observe(state);
+    if (also) also(state);
+  };
   config.demonstrations = bench.demonstrations();
   agent_ = std::make_unique<agent::KecraAgent>(std::move(parts), config, bench.prompts());
 }
 
 Cell::~Cell() = default;
 
-std::vector<GoalVerdict> Cell::Judge() const {
+std::vector<GoalVerdict> Cell::Judge() {
+  steps_.Observe(*world_);
+  std::vector<GoalVerdict> verdicts = steps_.Verdicts();
   const scenario::GoalResult goal = scenario::EvaluateGoal(scenario_.goal, bench_.scene(), *world_);
-  std::vector<GoalVerdict> verdicts;
   for (std::size_t i = 0; i < scenario_.goal.size(); ++i) {
     verdicts.push_back({scenario_.goal[i].Describe(), goal.results[i].holds, goal.results[i].reason});
   }

@@ -13,8 +13,8 @@ namespace {
 // Records every review and answer as dialogue turns, then forwards to the operator it wraps.
 class DialogueRecorder final : public dialogue::Operator {
  public:
-  DialogueRecorder(dialogue::Operator& inner, TrialResult& result, const std::function<void(const DialogueTurn&)>& on_turn)
-      : inner_(inner), result_(result), on_turn_(on_turn) {}
+  DialogueRecorder(dialogue::Operator& inner, Cell& cell, TrialResult& result, const std::function<void(const DialogueTurn&)>& on_turn)
+      : inner_(inner), cell_(cell), result_(result), on_turn_(on_turn) {}
 
   void Say(std::string speaker, std::string text) {
     result_.dialogue.push_back({std::move(speaker), std::move(text)});
@@ -26,6 +26,7 @@ class DialogueRecorder final : public dialogue::Operator {
     return Answered(inner_.ReviewTasks(review));
   }
   dialogue::OperatorAnswer ReviewPoses(const dialogue::PoseReview& review) override {
+    cell_.ObserveSteps();  // the world as it came to rest after the execution
     Say("assistant", "executed " + std::to_string(review.poses.size()) + " poses (round " + std::to_string(review.round) + ")");
     for (const auto& event : review.execution.events) Say("world", event.text);
     return Answered(inner_.ReviewPoses(review));
@@ -38,6 +39,7 @@ class DialogueRecorder final : public dialogue::Operator {
     return answer;
   }
   dialogue::Operator& inner_;
+  Cell& cell_;
   TrialResult& result_;
   const std::function<void(const DialogueTurn&)>& on_turn_;
 };
@@ -78,7 +80,7 @@ std::string TrialThread(graph::Checkpointer& checkpoints, const TrialRequest& re
   }
 }
 
-Judgement JudgeEpisode(const Cell& cell, const agent::EpisodeResult& episode) {
+Judgement JudgeEpisode(Cell& cell, const agent::EpisodeResult& episode) {
   Judgement judgement;
   judgement.verdicts = cell.Judge();
   judgement.status = StatusOf(episode.status, GoalHolds(judgement.verdicts));
@@ -102,12 +104,13 @@ TrialResult RunTrial(Workbench& bench, const TrialRequest& request, const CellOp
   result.instruction = spec.instruction;
   result.mode = agent::AgentModeName(options.mode);
   result.model = bench.chat().Describe();
+  result.against_convention = spec.scenario->preferences.against_convention;
   try {
     Cell cell(bench, *spec.scenario, spec.layout_seed, options);
     operators::ScriptedOperator scripted(bench.scene(), *spec.scenario, request.operator_seed);
     result.operator_description = scripted.Describe();
     result.perception = cell.CheckPerception();
-    DialogueRecorder op(scripted, result, request.on_turn);
+    DialogueRecorder op(scripted, cell, result, request.on_turn);
     const bool resume = bench.checkpoints().HasThread(result.thread_id);
     if (!resume) op.Say("operator", spec.instruction);
     const agent::EpisodeResult episode = resume ? cell.agent().ResumeThread(result.thread_id, op)

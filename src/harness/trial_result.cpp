@@ -29,6 +29,7 @@ void to_json(json& j, const TrialResult& r) {
        {"mode", r.mode},
        {"model", r.model},
        {"operator", r.operator_description},
+       {"against_convention", r.against_convention},
        {"status", TrialStatusName(r.status)},
        {"detail", r.detail},
        {"episode_status", r.episode_status},
@@ -56,6 +57,7 @@ void from_json(const json& j, TrialResult& r) {
     r.mode = j.at("mode").get<std::string>();
     r.model = j.at("model").get<std::string>();
     r.operator_description = j.at("operator").get<std::string>();
+    r.against_convention = j.at("against_convention").get<bool>();
     const std::string status = j.at("status").get<std::string>();
     const auto parsed = ParseTrialStatus(status);
     if (!parsed) throw InputError("\"status\" is '" + status + "'; expected " + NameList(kTrialStatusNames));

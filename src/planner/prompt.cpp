@@ -187,15 +187,11 @@ PromptView ReadPrompt(const llm::ChatRequest& request) {
   PromptView view;
   bool first_user = true;
   for (const llm::ChatMessage& m : request.messages) {
-    if (m.role == llm::Role::kSystem) {
-      if (first_user) view.prompt_text += m.content + "\n";
-      continue;
-    }
+    if (m.role == llm::Role::kSystem) continue;
     if (m.role != llm::Role::kUser) continue;
     const auto sections = Sections(m.content);
     if (first_user) {
       first_user = false;
-      view.prompt_text += m.content;
       if (sections.count("approved tasks")) view.kind = PromptKind::kGeneratePoses;
       else if (sections.count("demonstrations")) view.kind = PromptKind::kPromptOnly;
       else if (sections.count("instruction")) view.kind = PromptKind::kPlanTasks;
@@ -217,7 +213,10 @@ PromptView ReadPrompt(const llm::ChatRequest& request) {
           if (!IsNone(t)) view.feedback.push_back(t);
         }
       }
-      view.examples = ParseExamples(view.kind == PromptKind::kPromptOnly ? get("demonstrations") : get("retrieved examples"));
+      const std::string examples = view.kind == PromptKind::kPromptOnly ? get("demonstrations") : get("retrieved examples");
+      view.examples = ParseExamples(examples);
+      const auto content = [](const std::string& section) { return IsNone(section) ? std::string() : Trim(section); };
+      view.content_text = content(get("environment")) + "\n" + content(examples) + "\n" + content(feedback) + "\n" + view.instruction;
       continue;
     }
     // A later user turn: a re-ask or a pose fix; its problem lines.

@@ -298,9 +298,9 @@ class Planner {
     u.note = "no arm plan reaches both the " + u.object + " and its target";
   }
 
-  // Plans arms for every step. With `track`, a move leaves its object at its target for the
-  // later steps (the symbolic plan); without, every step uses the positions of the prompt.
-  std::vector<Unit> PlanUnits(std::vector<Step> steps, bool track) {
+  // Plans arms for every step; a move leaves its object at its target for the later steps (the
+  // symbolic plan reasons about where each step leaves things; the poses do not, see Poses).
+  std::vector<Unit> PlanUnits(std::vector<Step> steps) {
     std::map<std::string, Point> where = position_;
     std::map<std::string, int> moves;
     for (const Step& s : steps) moves[s.object] += s.kind == StepKind::kMove;
@@ -339,7 +339,7 @@ class Planner {
         } else {
           const Point target = TargetOf(u.relation, ref->second, Offset(u.group));
           ChooseArms(u, obj->second, target, s.handover);
-          if (track) where[s.object] = target;
+          where[s.object] = target;
         }
       } else if (s.kind == StepKind::kPick || s.kind == StepKind::kHandover) {
         u.pick_arm = !u.pick_arm.empty() && Reaches(u.pick_arm, u.object, obj->second)
@@ -347,7 +347,7 @@ class Planner {
                          : (Reaches("right", u.object, obj->second) ? "right" : "left");
         u.handover = s.kind == StepKind::kHandover;
         u.place_arm = u.handover ? Other(u.pick_arm) : u.pick_arm;
-        if (track && u.handover) where[s.object] = kHandoverRight;
+        if (u.handover) where[s.object] = kHandoverRight;
       } else {
         u.pick_arm = u.place_arm = u.pick_arm.empty() ? (units.empty() ? "right" : units.back().place_arm) : u.pick_arm;
       }
@@ -480,8 +480,10 @@ class Planner {
     std::vector<std::size_t> unit_of;  // unit index of each pose
   };
 
-  // Pose list of units from the positions of the prompt (never where earlier units leave things).
-  PoseOut Poses(const std::vector<Unit>& units, double z_floor, bool skip_done) const {
+  // Pose list of units, every pose written from the positions the prompt's environment gives
+  // (never from where earlier units leave things): the one rule of every prompt that asks for
+  // poses. Moves the environment shows done already are skipped while another remains.
+  PoseOut Poses(const std::vector<Unit>& units, double z_floor) const {
     PoseOut out;
     std::size_t current = 0;
     const auto pose = [&](const Point& p, double roll, double pitch, double yaw, const std::string& arm, int gripper) {
@@ -494,29 +496,20 @@ class Planner {
       out.unit_of.push_back(current);
     };
     const auto up = [](Point p, double dz) { return Point{p.x, p.y, p.z + dz}; };
-    // Skip moves the environment shows done already, as long as something remains to do.
     std::vector<bool> done(units.size(), false);
-    if (skip_done) {
-      for (std::size_t i = 0; i < units.size(); ++i) {
-        const Unit& u = units[i];
-        const auto o = position_.find(u.object), r = position_.find(u.reference);
-        if (u.kind == StepKind::kMove && o != position_.end() && r != position_.end() &&
-            !ctx_.now.target_shift.count(u.object) && !ctx_.now.shortfall.count(u.object)) {
-          done[i] = AlreadyThere(u.relation, o->second, r->second, Offset(u.group));
-        }
+    for (std::size_t i = 0; i < units.size(); ++i) {
+      const Unit& u = units[i];
+      const auto o = position_.find(u.object), r = position_.find(u.reference);
+      if (u.kind == StepKind::kMove && o != position_.end() && r != position_.end() &&
+          !ctx_.now.target_shift.count(u.object) && !ctx_.now.shortfall.count(u.object)) {
+        done[i] = AlreadyThere(u.relation, o->second, r->second, Offset(u.group));
       }
-      if (std::all_of(done.begin(), done.end(), [](bool d) { return d; })) done.assign(units.size(), false);
     }
-    // In a staged plan (skip_done), a move of an object that an earlier move of this list relocates
-    // cannot be written from the description: stop there and plan the rest after the next look.
-    // The one-shot prompt-only plan writes everything from the starting positions instead.
-    std::set<std::string> moved;
+    if (std::all_of(done.begin(), done.end(), [](bool d) { return d; })) done.assign(units.size(), false);
     for (std::size_t i = 0; i < units.size(); ++i) {
       current = i;
       const Unit& u = units[i];
       if (done[i]) continue;
-      if (skip_done && (moved.count(u.object) || (!u.reference.empty() && moved.count(u.reference)))) break;
-      if (u.kind == StepKind::kMove || u.handover) moved.insert(u.object);
       if (u.kind == StepKind::kReady || u.kind == StepKind::kRelease) {
         if (u.kind == StepKind::kReady || i == 0 || units[i - 1].kind != StepKind::kMove) ready(u.pick_arm, 0);
         continue;
@@ -592,13 +585,15 @@ class Planner {
 
   std::string GeneratePoses() {
     std::vector<Unit> units = UnitsFromTasks(ReadTasks(view_.approved_tasks));
-    if (units.empty()) units = PlanUnits(Steps(), false);
-    return FixLoop(units, true);
+    if (units.empty()) units = UnitsFromTasks(ReadTasks(PlanTasks()));
+    return FixLoop(units);
   }
 
-  std::string PromptOnly() { return FixLoop(PlanUnits(Steps(), false), false); }
+  // One shot: the task list Plan Tasks would write, then its poses by the same rule as Generate
+  // Poses (so the same environment, tasks and feedback give the same poses in both prompts).
+  std::string PromptOnly() { return FixLoop(UnitsFromTasks(ReadTasks(PlanTasks()))); }
 
-  std::string PlanTasks() { return TasksJson(PlanUnits(Steps(), true)); }
+  std::string PlanTasks() { return TasksJson(PlanUnits(Steps())); }
 
   std::string LastObject() const {
     const InstructionParse parse = ParseInstruction(lex_, view_.instruction, view_.objects);
@@ -608,10 +603,10 @@ class Planner {
  private:
   // Writes the poses, then replays each fix round: the problems name pose indices of the
   // previous answer, which map back to the units that produced them.
-  std::string FixLoop(std::vector<Unit> units, bool skip_done) {
+  std::string FixLoop(std::vector<Unit> units) {
     double z_floor = -1.0;
     std::map<std::size_t, int> replans;
-    PoseOut out = Poses(units, z_floor, skip_done);
+    PoseOut out = Poses(units, z_floor);
     for (const auto& problems : view_.fix_rounds) {
       for (const std::string& line : problems) {
         const std::size_t at = line.find("pose ");
@@ -637,7 +632,7 @@ class Planner {
           if (unit < units.size() && !units[unit].object.empty()) Replan(units[unit], ++replans[unit]);
         }
       }
-      out = Poses(units, z_floor, skip_done);
+      out = Poses(units, z_floor);
     }
     return Json{{"poses", out.poses}}.dump();
   }
@@ -756,9 +751,10 @@ std::string ReferencePlanner::Answer(const llm::ChatRequest& request) const {
     }
     if (view.kind == PromptKind::kUnknown) view.kind = PromptKind::kPlanTasks;
     view.fix_rounds.clear();
+    view.content_text = view.instruction;
   }
   const std::uint64_t base = request.seed ? static_cast<std::uint64_t>(*request.seed) : options_.seed;
-  Planner planner(lexicon_, options_, view, Dice{SeedFor(base, view.prompt_text)});
+  Planner planner(lexicon_, options_, view, Dice{SeedFor(base, view.content_text)});
   planner.Learn(planner.LastObject());
   switch (view.kind) {
     case PromptKind::kGeneratePoses: return planner.GeneratePoses();

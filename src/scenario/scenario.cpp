@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <random>
 #include <set>
 #include <sstream>
@@ -18,9 +19,13 @@
 #include "kecra/core/stable_hash.hpp"
 #include "kecra/core/text.hpp"
 #include "kecra/core/units.hpp"
+#include "kecra/scenario/table1.hpp"
 
 namespace kecra::scenario {
 namespace {
+
+// Seeds a zones layout is drawn with when its file is loaded (a family that cannot be drawn fails to load).
+constexpr std::uint64_t kLoadCheckDraws = 8;
 
 std::string Display(const std::string& body_name) {
   std::string out = body_name;
@@ -210,11 +215,44 @@ std::filesystem::path ModelPathFrom(const Reader& reader, const YAML::Node& root
   return path;
 }
 
-Randomization ParseRandomization(const Reader& r, const YAML::Node& node) {
+// Side constraints: a list of [object, object] pairs.
+void ParseSides(const Reader& r, const YAML::Node& node, const std::string& context, bool same,
+                const sim::SceneModel& scene, std::vector<SideConstraint>& out) {
+  if (!node.IsSequence()) r.Fail(node, context + " is " + Shown(node), "a list of [object, object] pairs");
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const YAML::Node pair = node[i];
+    const std::string where = context + "[" + std::to_string(i) + "]";
+    if (!pair.IsSequence() || pair.size() != 2) r.Fail(pair, where + " is " + Shown(pair), "a pair [object, object]");
+    const std::string a = scene.objects()[r.Object(pair[0], where, scene)].name;
+    const std::string b = scene.objects()[r.Object(pair[1], where, scene)].name;
+    if (a == b) r.Fail(pair, where + " pairs " + Display(a) + " with itself", "two different objects");
+    out.push_back({a, b, same, pair.Mark().line + 1});
+  }
+}
+
+Randomization ParseRandomization(const Reader& r, const YAML::Node& node, const sim::SceneModel& scene) {
   Randomization out;
   out.zones = {{"right", 0.40, 0.75, -0.55, -0.25}, {"left", 0.40, 0.75, 0.25, 0.55}};
   if (node.IsNull()) return out;
-  r.CheckKeys(node, "scene.randomize", {"seed_offset", "jitter", "min_separation", "zones", "max_tries"});
+  r.CheckKeys(node, "scene.randomize",
+              {"seed_offset", "draw", "jitter", "min_separation", "zones", "max_tries", "same_side", "opposite_sides", "distractors"});
+  if (const YAML::Node draw = node["draw"]) {
+    const std::string name = r.String(draw, "scene.randomize.draw");
+    const auto parsed = ValueOf(kLayoutDrawNames, name);
+    if (!parsed) r.Fail(draw, "unknown layout draw '" + name + "' in scene.randomize.draw", NameList(kLayoutDrawNames));
+    out.draw = *parsed;
+  }
+  if (out.draw != LayoutDraw::kZones) {
+    for (const char* key : {"same_side", "opposite_sides", "distractors"}) {
+      if (node[key]) r.Fail(node[key], std::string("scene.randomize.") + key + " given for a jitter draw", "draw: zones");
+    }
+  }
+  if (node["same_side"]) ParseSides(r, node["same_side"], "scene.randomize.same_side", true, scene, out.sides);
+  if (node["opposite_sides"]) ParseSides(r, node["opposite_sides"], "scene.randomize.opposite_sides", false, scene, out.sides);
+  if (node["distractors"]) {
+    out.distractors = r.NonNegative(node["distractors"], "scene.randomize.distractors");
+    if (out.distractors > 1.0) r.Fail(node["distractors"], "scene.randomize.distractors is " + node["distractors"].Scalar(), "a probability in [0, 1]");
+  }
   if (node["seed_offset"]) {
     out.seed_offset = static_cast<std::uint64_t>(r.Integer(node["seed_offset"], "scene.randomize.seed_offset", 0, 1L << 62));
   }
@@ -398,7 +436,7 @@ bool IsDirectional(PredicateKind kind) {
 
 Preferences ParsePreferences(const Reader& r, const YAML::Node& node) {
   Preferences out;
-  r.CheckKeys(node, "preferences", {"beside", "next_to", "in_front_of", "next_to_distance"});
+  r.CheckKeys(node, "preferences", {"beside", "next_to", "in_front_of", "next_to_distance", "against_convention"});
   auto direction = [&](const char* key, PredicateKind& into) {
     if (const YAML::Node value = node[key]) {
       const std::string text = r.String(value, std::string("preferences.") + key);
@@ -410,6 +448,15 @@ Preferences ParsePreferences(const Reader& r, const YAML::Node& node) {
   direction("beside", out.beside);
   direction("next_to", out.next_to);
   direction("in_front_of", out.in_front_of);
+  if (const YAML::Node flag = node["against_convention"]) {
+    const std::string text = r.String(flag, "preferences.against_convention");
+    if (text != "true" && text != "false") r.Fail(flag, "preferences.against_convention is '" + text + "'", "true or false");
+    out.against_convention = text == "true";
+  }
+  if (out.in_front_of != PredicateKind::kInFrontOf && !out.against_convention) {
+    r.Fail(node["in_front_of"], "preferences.in_front_of reads \"in front of\" against the system prompt's convention "
+           "(farther from the arms)", "in_front_of: in_front_of, or against_convention: true to mark the family");
+  }
   if (const YAML::Node d = node["next_to_distance"]) {
     out.next_to_distance = r.Number(d, "preferences.next_to_distance");
     if (out.next_to_distance < 0.05 || out.next_to_distance > 0.20) {
@@ -733,7 +780,7 @@ Scenario LoadScenario(const std::filesystem::path& path, const sim::SceneModel& 
         s.layout.push_back(p);
       }
     }
-    if (const YAML::Node rnd = sc["randomize"]) s.randomize = ParseRandomization(r, rnd);
+    if (const YAML::Node rnd = sc["randomize"]) s.randomize = ParseRandomization(r, rnd, scene);
   }
 
   const YAML::Node goal = r.Required(root, "goal", "the scenario", "goal: a list of predicates");
@@ -803,6 +850,16 @@ Scenario LoadScenario(const std::filesystem::path& path, const sim::SceneModel& 
   for (std::size_t i = 0; i < s.steps.size(); ++i) {
     CheckReachable(r, s.steps[i].predicates, all_moves, layout, s.preferences, "steps[" + std::to_string(i) + "]");
   }
+  if (s.randomize && s.randomize->draw == LayoutDraw::kZones) {  // every family can be drawn
+    for (std::uint64_t seed = 0; seed < kLoadCheckDraws; ++seed) {
+      try {
+        SampleLayout(s, scene, seed);
+      } catch (const InputError& e) {
+        r.Fail(root["scene"]["randomize"], "the layout cannot be drawn (seed " + std::to_string(seed) + "): " + e.what(),
+               "zones, side constraints and a min_separation that leave every step in reach");
+      }
+    }
+  }
   return s;
 }
 
@@ -853,11 +910,10 @@ std::vector<Placement> DefaultLayout(const Scenario& scenario, const sim::SceneM
   return layout;
 }
 
-std::vector<Placement> SampleLayout(const Scenario& scenario, const sim::SceneModel& scene, std::uint64_t seed) {
-  std::vector<Placement> layout = DefaultLayout(scenario, scene);
-  if (!scenario.randomize) return layout;
+namespace {
 
-  const Randomization& rnd = *scenario.randomize;
+// The zone of each listed position (null: the object stays where it is listed).
+std::vector<const Zone*> ZonesOf(const std::vector<Placement>& layout, const Randomization& rnd) {
   std::vector<const Zone*> zone_of(layout.size(), nullptr);
   for (std::size_t i = 0; i < layout.size(); ++i) {
     for (const Zone& zone : rnd.zones) {
@@ -867,7 +923,33 @@ std::vector<Placement> SampleLayout(const Scenario& scenario, const sim::SceneMo
       }
     }
   }
-  std::mt19937_64 rng(SeedFor(HashCombine(seed, rnd.seed_offset), "scenario/layout/" + scenario.name));
+  return zone_of;
+}
+
+// True when (x, y) keeps `separation` (m) from every placed object of `out` but `skip`.
+bool Clear(const std::vector<Placement>& out, const std::vector<bool>& placed, std::size_t skip, double x, double y,
+           double separation) {
+  for (std::size_t j = 0; j < out.size(); ++j) {
+    if (j == skip || !placed[j]) continue;
+    const double dx = out[j].position.x() - x, dy = out[j].position.y() - y;
+    if (dx * dx + dy * dy < separation * separation) return false;
+  }
+  return true;
+}
+
+// The far edge of the table where a drawn distractor stands (world, m): in view, out of the way.
+constexpr double kDistractorX[2] = {0.84, 0.94};
+constexpr double kDistractorY[2] = {-0.12, 0.12};
+// How far a placement target keeps from the objects that stay (centre to centre, m).
+constexpr double kTargetClearance = 0.06;
+// The most drawn objects one zone takes.
+constexpr std::size_t kZoneCapacity = 3;
+// Draws of a zones layout before giving up.
+constexpr int kZoneRounds = 400;
+
+std::vector<Placement> SampleJitter(const Scenario& scenario, std::vector<Placement> layout, std::mt19937_64& rng) {
+  const Randomization& rnd = *scenario.randomize;
+  const std::vector<const Zone*> zone_of = ZonesOf(layout, rnd);
   const double sep2 = rnd.min_separation * rnd.min_separation;
   constexpr int kRounds = 20;
   std::size_t failed = 0;
@@ -905,6 +987,166 @@ std::vector<Placement> SampleLayout(const Scenario& scenario, const sim::SceneMo
                    Cm(rnd.min_separation) + " cm from every other object after " + std::to_string(kRounds) +
                    " x " + std::to_string(rnd.max_tries) +
                    " tries; expected a smaller min_separation, or a larger jitter or zone");
+}
+
+// Every split of the drawn objects between the zones that keeps the side constraints and puts at
+// most kZoneCapacity in a zone; each entry gives the zone index of every drawn object.
+std::vector<std::vector<std::size_t>> Splits(const std::vector<std::string>& drawn, const Randomization& rnd) {
+  std::vector<std::vector<std::size_t>> out;
+  const std::size_t zones = rnd.zones.size(), n = drawn.size();
+  if (zones == 0 || n > 10) return out;
+  std::vector<std::size_t> assign(n, 0);
+  const auto index = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(drawn.begin(), drawn.end(), name) - drawn.begin());
+  };
+  for (std::size_t code = 0, total = static_cast<std::size_t>(std::pow(zones, n)); code < total; ++code) {
+    std::size_t c = code;
+    std::vector<std::size_t> count(zones, 0);
+    for (std::size_t i = 0; i < n; ++i, c /= zones) ++count[assign[i] = c % zones];
+    if (*std::max_element(count.begin(), count.end()) > kZoneCapacity) continue;
+    bool ok = true;
+    for (const SideConstraint& side : rnd.sides) {
+      const std::size_t a = index(side.a), b = index(side.b);
+      if (a >= n || b >= n) continue;  // a constraint on an object that is not drawn
+      ok = ok && ((assign[a] == assign[b]) == side.same);
+    }
+    if (ok) out.push_back(assign);
+  }
+  return out;
+}
+
+std::vector<Placement> SampleZones(const Scenario& scenario, const sim::SceneModel& scene, const std::vector<Placement>& layout,
+                                   std::mt19937_64& rng) {
+  const Randomization& rnd = *scenario.randomize;
+  const std::vector<const Zone*> zone_of = ZonesOf(layout, rnd);
+  std::vector<std::string> drawn;
+  for (std::size_t i = 0; i < layout.size(); ++i) {
+    if (zone_of[i]) drawn.push_back(layout[i].object);
+  }
+  const auto splits = Splits(drawn, rnd);
+  if (splits.empty()) {
+    throw InputError(scenario.path.string() + ": no split of " + Join(drawn) + " between the zones keeps the side constraints "
+                     "with at most " + std::to_string(kZoneCapacity) + " objects in a zone; expected consistent same_side and "
+                     "opposite_sides pairs");
+  }
+  // Distractors: objects the scenario does not place (they rest under the table).
+  std::vector<std::string> spare;
+  for (const auto& object : scene.objects()) {
+    if (std::none_of(layout.begin(), layout.end(), [&](const Placement& p) { return p.object == object.name; })) {
+      spare.push_back(object.name);
+    }
+  }
+  std::string last_problem = "no draw";
+  for (int round = 0; round < kZoneRounds; ++round) {
+    const std::vector<std::size_t>& split = splits[static_cast<std::size_t>(rng() % splits.size())];
+    std::vector<Placement> out = layout;
+    std::vector<bool> placed(out.size());
+    for (std::size_t i = 0; i < out.size(); ++i) placed[i] = zone_of[i] == nullptr;
+    bool ok = true;
+    for (std::size_t i = 0, k = 0; i < out.size() && ok; ++i) {
+      if (!zone_of[i]) continue;
+      const Zone& zone = rnd.zones[split[k++]];
+      ok = false;
+      for (int attempt = 0; attempt < rnd.max_tries && !ok; ++attempt) {
+        const double x = Uniform(rng, zone.x_min, zone.x_max), y = Uniform(rng, zone.y_min, zone.y_max);
+        if (!Clear(out, placed, i, x, y, rnd.min_separation)) continue;
+        out[i].position = Vec3(x, y, RestingZ(scene, *scene.FindObject(out[i].object)));
+        placed[i] = ok = true;
+      }
+    }
+    if (!ok) {
+      last_problem = "the objects do not fit their zones " + Cm(rnd.min_separation) + " cm apart";
+      continue;
+    }
+    if (!spare.empty() && Uniform(rng, 0.0, 1.0) < rnd.distractors) {
+      const std::string& name = spare[static_cast<std::size_t>(rng() % spare.size())];
+      const double x = Uniform(rng, kDistractorX[0], kDistractorX[1]), y = Uniform(rng, kDistractorY[0], kDistractorY[1]);
+      const double yaw = Uniform(rng, -kPi, kPi);
+      placed.push_back(true);
+      if (Clear(out, placed, out.size(), x, y, rnd.min_separation)) {
+        out.push_back({name, Vec3(x, y, RestingZ(scene, *scene.FindObject(name))), yaw});
+      }
+    }
+    const auto problem = LayoutProblem(scenario, scene, out);
+    if (!problem) return out;
+    last_problem = *problem;
+  }
+  throw InputError(scenario.path.string() + ": no zones draw of " + std::to_string(kZoneRounds) +
+                   " met the scenario's steps (last: " + last_problem + "); expected side constraints and zones "
+                   "that leave every target in reach");
+}
+
+}  // namespace
+
+std::vector<Placement> SampleLayout(const Scenario& scenario, const sim::SceneModel& scene, std::uint64_t seed) {
+  std::vector<Placement> layout = DefaultLayout(scenario, scene);
+  if (!scenario.randomize) return layout;
+  std::mt19937_64 rng(SeedFor(HashCombine(seed, scenario.randomize->seed_offset), "scenario/layout/" + scenario.name));
+  if (scenario.randomize->draw == LayoutDraw::kZones) return SampleZones(scenario, scene, layout, rng);
+  return SampleJitter(scenario, std::move(layout), rng);
+}
+
+std::optional<std::string> LayoutProblem(const Scenario& scenario, const sim::SceneModel& scene,
+                                         const std::vector<Placement>& layout) {
+  std::map<std::string, Vec3> at;
+  for (const Placement& p : layout) at[p.object] = p.position;
+  const double separation = scenario.randomize ? scenario.randomize->min_separation : 0.05;
+  for (std::size_t i = 0; i < layout.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      const double d = (layout[i].position - layout[j].position).head<2>().norm();
+      if (d < separation - 1e-9) {
+        return Display(layout[i].object) + " and " + Display(layout[j].object) + " are " + Cm(d) + " cm apart, less than " +
+               Cm(separation) + " cm";
+      }
+    }
+  }
+  if (scenario.randomize) {
+    const std::vector<Placement> listed = DefaultLayout(scenario, scene);
+    const std::vector<const Zone*> zone_of = ZonesOf(listed, *scenario.randomize);
+    for (std::size_t i = 0; i < listed.size(); ++i) {
+      if (!zone_of[i]) continue;
+      const Vec3& p = at[listed[i].object];
+      const bool inside = std::any_of(scenario.randomize->zones.begin(), scenario.randomize->zones.end(),
+                                      [&](const Zone& z) { return z.Contains(p.x(), p.y()); });
+      if (!inside) return Display(listed[i].object) + " at (" + Cm(p.x()) + ", " + Cm(p.y()) + ") cm is outside every zone";
+    }
+  }
+  // Follow the steps (else the goal) in order from this layout; the first must still be to do.
+  const std::vector<Predicate> relations = RequiredRelations(scenario);
+  if (!relations.empty() && IsDirectional(relations[0].kind) && relations[0].frame == Frame::kWorld &&
+      at.count(relations[0].objects[0]) && at.count(relations[0].reference)) {
+    const Predicate& p = relations[0];
+    const Vec3 u = WorldDirection(p.kind), d = at[p.objects[0]] - at[p.reference];
+    const double along = d.head<2>().dot(u.head<2>()), across = std::abs(d.x() * u.y() - d.y() * u.x());
+    if (along >= p.min && along <= p.max && across <= p.lateral_tolerance) {
+      return Display(p.objects[0]) + " " + PredicateKindName(p.kind) + " " + Display(p.reference) + " holds at the start";
+    }
+  }
+  for (const Predicate& p : relations) {
+    const std::string& object = p.objects[0];
+    if (!at.count(object) || !at.count(p.reference)) continue;
+    Vec3 target = at[p.reference] + Vec3(0, 0, 0.05);
+    if (p.kind != PredicateKind::kOnTop) {
+      target = at[p.reference];
+      if (p.frame != Frame::kCamera) target += std::clamp(scenario.preferences.next_to_distance, p.min, p.max) * WorldDirection(p.kind);
+    }
+    const auto from = ReachingArm(at[object].x(), at[object].y());
+    const auto to = ReachingArm(target.x(), target.y());
+    const std::string move = Display(object) + " " + PredicateKindName(p.kind) + " " + Display(p.reference);
+    if (!from || !to) {
+      return move + ": " + (!from ? Display(object) : "its target (" + Cm(target.x()) + ", " + Cm(target.y()) + ") cm") +
+             " is out of every arm's reach";
+    }
+    if (scenario.category == Category::kSingleArm && *from != *to) return move + " needs two arms in a single_arm family";
+    if (scenario.category == Category::kCrossArm && *from == *to) return move + " needs one arm only in a cross_arm family";
+    for (const auto& [name, position] : at) {  // a place on the table must be free (a stack's top is)
+      if (name == object || name == p.reference || p.kind == PredicateKind::kOnTop) continue;
+      const double d = (position - target).head<2>().norm();
+      if (d < kTargetClearance) return move + ": the target is " + Cm(d) + " cm from " + Display(name);
+    }
+    at[object] = target;
+  }
+  return std::nullopt;
 }
 
 void ApplyLayout(const std::vector<Placement>& layout, const sim::SceneModel& scene, sim::SceneState& state) {

@@ -81,8 +81,12 @@ TEST_F(HarnessTest, ATableOneTrialIsJudgedOnThePhysicsStateAfterTheEpisode) {
   EXPECT_EQ(r.dialogue.front().speaker, "operator");
   EXPECT_EQ(r.dialogue.front().text, request.spec.instruction);
   EXPECT_EQ(r.dialogue.back().text, "approve");
-  EXPECT_EQ(r.perception.objects.size(), 4u);
-  EXPECT_EQ(r.perception.true_positives, 4);
+  EXPECT_GE(r.perception.objects.size(), 4u);  // the four cubes, and a distractor if one was drawn
+  for (const ObjectCheck& object : r.perception.objects) {
+    if (object.query.find("cube") != std::string::npos) {
+      EXPECT_TRUE(object.correct) << object.query;
+    }
+  }
   EXPECT_LT(r.perception.max_position_error_m, 0.02);
   EXPECT_GT(r.timings.total_s, 0.0);
   EXPECT_GT(r.timings.sim_s, 0.0);

@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "kecra/harness/cell.hpp"
+#include "kecra/harness/step_monitor.hpp"
 #include "kecra/motion/executor.hpp"
 #include "kecra/scenario/predicates.hpp"
 #include "kecra/scenario/table1.hpp"
@@ -65,15 +66,27 @@ class Table1PhysicsTest : public ::testing::Test {
     return poses;
   }
 
-  // Runs the family's hand-written plan on its first trial's layout; returns the goal's verdict.
-  GoalResult Run(const Scenario& s, std::uint64_t layout_seed, int* moves) {
+  struct Outcome {
+    GoalResult goal;
+    bool steps_in_order = true;  // the step monitor saw every step done, in order
+    std::string steps;           // the monitor's verdicts, one per line
+    bool Judged() const { return goal.all_hold && steps_in_order; }
+  };
+
+  // Runs the family's hand-written plan on a drawn layout (without its first step when
+  // `skip_first_step`), watched by the harness's step monitor at every executor frame.
+  Outcome Run(const Scenario& s, std::uint64_t layout_seed, int* moves, bool skip_first_step = false) {
     sim::SceneState state(*scene_);
     state.ResetToReady();
     ApplyLayout(SampleLayout(s, *scene_, layout_seed), *scene_, state);
     state.StepFor(0.3);
-    motion::Executor executor(*scene_);
+    harness::StepMonitor monitor(s, *scene_);
+    motion::ExecutorOptions options;
+    options.on_frame = [&monitor](const sim::SceneState& world) { monitor.Observe(world); };
+    motion::Executor executor(*scene_, options);
     const std::vector<motion::SlipEvent> slips = harness::SlipsOf(s, *scene_);
-    const std::vector<Predicate> relations = RequiredRelations(s);
+    std::vector<Predicate> relations = RequiredRelations(s);
+    if (skip_first_step && !relations.empty()) relations.erase(relations.begin());
     for (std::size_t i = 0; i < relations.size(); ++i) {
       const Predicate& p = relations[i];
       for (int attempt = 0; attempt < 3; ++attempt) {
@@ -89,22 +102,37 @@ class Table1PhysicsTest : public ::testing::Test {
       }
     }
     state.StepFor(0.3);
-    return EvaluateGoal(s.goal, *scene_, state);
+    monitor.Observe(state);
+    Outcome out{EvaluateGoal(s.goal, *scene_, state), monitor.AllDone(), ""};
+    for (const auto& verdict : monitor.Verdicts()) out.steps += verdict.predicate + ": " + verdict.reason + "\n";
+    return out;
   }
 
+  // Every family on the drawn layouts of its first two trials; a multi-step family must also
+  // fail when its first step is skipped.
   void RunCategory(Category category) {
     const auto start = std::chrono::steady_clock::now();
     const std::vector<Scenario> families = LoadCategory(CategoryDir(category), *scene_);
-    int reached = 0, moves = 0;
-    for (std::size_t f = 0; f < families.size(); ++f) {
-      const TrialSpec trial = SelectTrial(families, static_cast<int>(f), kSuiteSeed);
-      const GoalResult result = Run(*trial.scenario, trial.layout_seed, &moves);
-      EXPECT_TRUE(result.all_hold) << trial.label << ":\n" << result.Summary();
-      reached += result.all_hold;
+    const int count = static_cast<int>(families.size());
+    int reached = 0, runs = 0, moves = 0, skipped_failed = 0, with_steps = 0;
+    for (int index = 0; index < 2 * count; ++index) {
+      const TrialSpec trial = SelectTrial(families, index, kSuiteSeed);
+      const Outcome in_order = Run(*trial.scenario, trial.layout_seed, &moves);
+      EXPECT_TRUE(in_order.Judged()) << trial.label << ":\n" << in_order.goal.Summary() << in_order.steps;
+      reached += in_order.Judged();
+      ++runs;
+      if (!trial.scenario->steps.empty() && index < count) {
+        ++with_steps;
+        const Outcome skipped = Run(*trial.scenario, trial.layout_seed, &moves, true);
+        EXPECT_FALSE(skipped.Judged()) << trial.label << " passed with its first step skipped:\n" << skipped.steps;
+        EXPECT_FALSE(skipped.steps_in_order) << trial.label << ":\n" << skipped.steps;
+        skipped_failed += !skipped.Judged();
+      }
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cout << CategoryName(category) << ": " << reached << "/" << families.size() << " goals reached, " << moves
-              << " moves, " << seconds << " s\n";
+    std::cout << CategoryName(category) << ": " << reached << "/" << runs << " goals reached on drawn layouts, " << skipped_failed
+              << "/" << with_steps << " multi-step families fail with their first step skipped, " << moves << " moves, "
+              << seconds << " s\n";
   }
 
   static sim::SceneModel* scene_;

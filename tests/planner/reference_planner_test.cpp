@@ -330,30 +330,58 @@ TEST_F(ReferencePlannerTest, PoseFixRaisesAPoseBelowTheTable) {
   }
 }
 
-TEST_F(ReferencePlannerTest, OneShotPlanUsesTheStartPositionsForEveryStep) {
-  // Prompt-only: the second step picks the green cube where the environment says it is, not
-  // where the first step leaves it (on the blue cube): the paper's prompt-only failure mode.
-  const std::string env = Environment(DefaultLayout());
-  const auto poses = Answer(testing::PromptOnly(
-      "Put the green cube on top of the blue cube, then put the green cube to the left of the purple cube.", env))["poses"];
-  int picks_at_start = 0;
+// How many of `poses` close the gripper at the green cube's starting centre (0.7, 1.0, 0.01) in
+// the right arm's frame: picks written from the starting environment.
+int PicksAtGreensStart(const json& poses) {
+  int picks = 0;
   for (const auto& p : poses) {
     const bool left = p[6] == 1;
     const double y_right = p[1].get<double>() + (left ? 1.0 : 0.0);
     if (p[7] == 1 && std::abs(p[0].get<double>() - 0.7) < 1e-9 && std::abs(y_right - 1.0) < 1e-9 &&
         std::abs(p[2].get<double>() - 0.01) < 1e-9) {
-      ++picks_at_start;
+      ++picks;
     }
   }
-  EXPECT_EQ(picks_at_start, 2) << poses.dump();
-  // The staged plan reasons about the first step's effect: the green cube, now on the blue cube,
+  return picks;
+}
+
+TEST_F(ReferencePlannerTest, EveryPromptWritesEveryPoseFromTheEnvironmentItIsGiven) {
+  // The second step picks the green cube where the environment says it is, not where the first
+  // step leaves it (on the blue cube): in the one-shot prompt and in Generate Poses alike.
+  const std::string env = Environment(DefaultLayout());
+  const std::string instruction =
+      "Put the green cube on top of the blue cube, then put the green cube to the left of the purple cube.";
+  // The task list reasons about the first step's effect: the green cube, now on the blue cube,
   // is picked by the right arm and handed over.
-  const auto tasks = Answer(testing::PlanTasks(
-      "Put the green cube on top of the blue cube, then put the green cube to the left of the purple cube.", env))["tasks"];
-  ASSERT_EQ(tasks.size(), 6u) << tasks.dump();
-  EXPECT_EQ(tasks[3]["action"], "pick");
-  EXPECT_EQ(tasks[3]["arm"], "right");
-  EXPECT_EQ(tasks[5]["arm"], "left");
+  const auto tasks = Answer(testing::PlanTasks(instruction, env));
+  ASSERT_EQ(tasks["tasks"].size(), 6u) << tasks.dump();
+  EXPECT_EQ(tasks["tasks"][3]["action"], "pick");
+  EXPECT_EQ(tasks["tasks"][3]["arm"], "right");
+  EXPECT_EQ(tasks["tasks"][5]["arm"], "left");
+  EXPECT_EQ(PicksAtGreensStart(Answer(testing::PromptOnly(instruction, env))["poses"]), 2);
+  EXPECT_EQ(PicksAtGreensStart(Answer(testing::GeneratePoses(instruction, env, tasks.dump()))["poses"]), 2);
+  // After the first step, with the environment as it is then, only the second step is written.
+  std::vector<testing::Placed> after = DefaultLayout();
+  after[2] = {"green cube", 0.60, -0.40, 0.062};
+  const auto later = Answer(testing::GeneratePoses(instruction, Environment(after), tasks.dump(),
+                                                   "The green cube still has to go to the left of the purple cube."));
+  EXPECT_EQ(PicksAtGreensStart(later["poses"]), 0) << later.dump();
+  EXPECT_LT(later["poses"].size(), Answer(testing::GeneratePoses(instruction, env, tasks.dump()))["poses"].size());
+}
+
+TEST_F(ReferencePlannerTest, TheSameEnvironmentAndTasksGiveTheSamePosesInEveryPrompt) {
+  const std::string env = Environment(DefaultLayout());
+  for (const std::string instruction :
+       {"Put the green cube on top of the blue cube, then put the green cube to the left of the purple cube.",
+        "Put the red cube on the blue cube.", "Place the red cube beside the blue cube.",
+        "Put the red cube on the purple cube.", "Set the green cube next to the red cube.",
+        "Stack the red cube on the blue cube, then put the green cube on the red cube."}) {
+    const json tasks = Answer(testing::PlanTasks(instruction, env));
+    const json one_shot = Answer(testing::PromptOnly(instruction, env));
+    const json staged = Answer(testing::GeneratePoses(instruction, env, tasks.dump()));
+    ASSERT_TRUE(one_shot.contains("poses")) << one_shot.dump();
+    EXPECT_EQ(one_shot, staged) << instruction << "\n" << tasks.dump();
+  }
 }
 
 TEST_F(ReferencePlannerTest, AnUnreadableInstructionGivesAFlaggedGuessNeverACrash) {

@@ -70,7 +70,7 @@ TEST(Table1Test, CategoriesCoverThePapersPhenomena) {
     const auto& f = Families(c);
     EXPECT_GE(any(f, [&](const Scenario& s) { return mentions(s, "beside") || mentions(s, "next to") || mentions(s, "in front of"); }), 3);
     EXPECT_GE(any(f, [&](const Scenario& s) { return mentions(s, " it "); }), 10) << "anaphora";
-    EXPECT_GE(any(f, [&](const Scenario& s) { return mentions(s, "which is"); }), 3) << "relative clauses";
+    EXPECT_GE(any(f, [&](const Scenario& s) { return mentions(s, ", which "); }), 3) << "relative clauses";
   }
   EXPECT_GE(any(Families(Category::kSingleArm), [](const Scenario& s) { return !s.perturbations.empty(); }), 1);
   EXPECT_GE(any(Families(Category::kCrossArm), [](const Scenario& s) { return !s.perturbations.empty(); }), 1);
@@ -158,6 +158,73 @@ TEST(Table1BadInputTest, CategoryDirectoryMustMatch) {
     EXPECT_NE(std::string(e.what()).find("expected category: cross_arm"), std::string::npos) << e.what();
   }
   fs::remove_all(dir.parent_path());
+}
+
+}  // namespace
+}  // namespace kecra::scenario
+
+namespace kecra::scenario {
+namespace {
+
+// 200 drawn trial layouts per category: every one physically valid (cubes apart, each in an arm's
+// reach, the family's object and reference on the sides its category needs), with the cubes'
+// sides varying and distractors in view now and then.
+TEST(Table1LayoutTest, TwoHundredDrawnLayoutsPerCategoryAreValidAndVaried) {
+  const auto side = [](const Vec3& p) { return ReachingArm(p.x(), p.y()); };
+  for (Category c : kCategories) {
+    SCOPED_TRACE(CategoryName(c));
+    const auto& families = Families(c);
+    std::map<std::string, std::set<sim::ArmSide>> sides_seen;  // cube -> sides it was drawn on
+    int with_distractor = 0;
+    std::set<std::string> distinct;
+    for (int index = 0; index < 200; ++index) {
+      const TrialSpec trial = SelectTrial(families, index, 2025);
+      const std::vector<Placement> layout = SampleLayout(*trial.scenario, Scene(), trial.layout_seed);
+      EXPECT_EQ(LayoutProblem(*trial.scenario, Scene(), layout), std::nullopt) << trial.label;
+      std::map<std::string, Vec3> at;
+      std::string key;
+      for (const Placement& p : layout) {
+        at[p.object] = p.position;
+        if (p.object.find("cube") != std::string::npos) {
+          EXPECT_TRUE(side(p.position)) << trial.label << ": " << p.object << " out of reach";
+          if (const auto s = side(p.position)) sides_seen[p.object].insert(*s);
+          key += p.object + (side(p.position) == sim::ArmSide::kLeft ? "L" : "R");
+        } else if (trial.scenario->layout.size() == 4) {
+          ++with_distractor;  // a drawn distractor (the families that list them place them themselves)
+        }
+      }
+      distinct.insert(key);
+      for (std::size_t i = 0; i < layout.size(); ++i) {
+        for (std::size_t j = 0; j < i; ++j) {
+          EXPECT_GE((layout[i].position - layout[j].position).head<2>().norm(), 0.09 - 1e-9) << trial.label;
+        }
+      }
+      const std::vector<Predicate> relations = RequiredRelations(*trial.scenario);
+      ASSERT_FALSE(relations.empty()) << trial.label;
+      const Predicate& first = relations.front();
+      const auto a = side(at[first.objects[0]]), b = side(at[first.reference]);
+      if (c == Category::kSingleArm) {
+        EXPECT_EQ(a, b) << trial.label;
+      } else if (c == Category::kCrossArm) {
+        EXPECT_NE(a, b) << trial.label;
+      }
+    }
+    for (const auto& [cube, seen] : sides_seen) EXPECT_EQ(seen.size(), 2u) << cube << " was drawn on one side only";
+    EXPECT_GE(distinct.size(), 4u) << "side assignments";
+    EXPECT_GT(with_distractor, 10);
+    EXPECT_LT(with_distractor, 150);
+  }
+}
+
+TEST(Table1LayoutTest, DrawsAreDeterministicAndAFamilyThatCannotBeDrawnFailsToLoad) {
+  const auto& families = Families(Category::kCrossArm);
+  const TrialSpec trial = SelectTrial(families, 3, 7);
+  const auto a = SampleLayout(*trial.scenario, Scene(), trial.layout_seed);
+  const auto b = SampleLayout(*trial.scenario, Scene(), trial.layout_seed);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].position, b[i].position);
+  // Red on the blue cube with the two on opposite sides: a single-arm family cannot be drawn.
+  ExpectError("undrawable_single_arm.yaml", 10, {"cannot be drawn", "needs two arms in a single_arm family"});
 }
 
 }  // namespace

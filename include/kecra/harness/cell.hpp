@@ -15,6 +15,7 @@
 #include "kecra/agent/agent.hpp"
 #include "kecra/graph/checkpointer.hpp"
 #include "kecra/harness/chat_backend.hpp"
+#include "kecra/harness/step_monitor.hpp"
 #include "kecra/harness/trial_result.hpp"
 #include "kecra/motion/executor.hpp"
 #include "kecra/perception/pipeline.hpp"
@@ -66,8 +67,9 @@ struct CellOptions {
 class Cell {
  public:
   // Places the scenario's layout drawn with `layout_seed`, lets it settle (0.3 s simulated) and
-  // builds the agent in `options.mode` with the scenario's step cap and slips. Throws InputError
-  // for a layout that cannot be drawn.
+  // builds the agent in `options.mode` with the scenario's step cap and slips; the steps of a
+  // multi-step family are watched at every executor frame (and `options.executor.on_frame`, if
+  // set, still runs). Throws InputError for a layout that cannot be drawn.
   Cell(Workbench& bench, const scenario::Scenario& scenario, std::uint64_t layout_seed, const CellOptions& options);
   ~Cell();
 
@@ -77,8 +79,11 @@ class Cell {
   // Display names of the objects on the table, in layout order (what perception is asked for).
   const std::vector<std::string>& objects() const { return objects_; }
 
-  // The scenario's goal judged on the physics state now, one verdict per predicate.
-  std::vector<GoalVerdict> Judge() const;
+  // Looks at the world now for the multi-step family's steps (reviews call it; Judge does).
+  void ObserveSteps() { steps_.Observe(*world_); }
+  // The scenario judged now: one verdict per step (done in order at some moment, see
+  // StepMonitor), then one per goal predicate on the physics state.
+  std::vector<GoalVerdict> Judge();
   // What perception makes of the scene now against ground truth.
   PerceptionCheck CheckPerception() const;
 
@@ -87,6 +92,7 @@ class Cell {
   const scenario::Scenario& scenario_;
   bool oracle_perception_ = false;
   std::unique_ptr<sim::SceneState> world_;
+  StepMonitor steps_;
   std::vector<std::string> objects_;
   std::unique_ptr<agent::KecraAgent> agent_;
 };

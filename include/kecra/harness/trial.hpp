@@ -39,7 +39,7 @@ struct Judgement {
 
 // Judges `episode` at `cell` after it ended: the scenario's goal on the physics state now,
 // combined with how the episode ended (an approved or executed episode succeeds when the goal holds).
-Judgement JudgeEpisode(const Cell& cell, const agent::EpisodeResult& episode);
+Judgement JudgeEpisode(Cell& cell, const agent::EpisodeResult& episode);
 
 // The thread a request runs on: the trial's label, or (kRestart, when the label's thread exists)
 // the first free "<label>#N". Throws InputError naming the thread and its last checkpoint when it

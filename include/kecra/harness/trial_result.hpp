@@ -86,6 +86,8 @@ struct TrialResult {
   std::string mode;         // "kecra", "no-kg", "prompt-only"
   std::string model;        // the chat model, as it describes itself
   std::string operator_description;
+  // The family wants a word read against the system prompt's convention (reports count it apart).
+  bool against_convention = false;
 
   TrialStatus status = TrialStatus::kCrash;
   std::string detail;          // why, in words

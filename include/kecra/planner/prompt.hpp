@@ -52,7 +52,10 @@ struct PromptView {
   std::string approved_tasks;  // Generate Poses: the "## Approved tasks" text
   // One entry per re-ask / fix turn after the first user message, oldest first: the problem lines.
   std::vector<std::vector<std::string>> fix_rounds;
-  std::string prompt_text;  // the system message and the first user message (the seed's text)
+  // The content the seeded choices depend on: environment, examples (or demonstrations), feedback
+  // and instruction, not the template around them, so that the same content gives the same
+  // choices whichever node asked.
+  std::string content_text;
 
   // The object named `name` (exact), or nullptr.
   const EnvObject* Find(std::string_view name) const;

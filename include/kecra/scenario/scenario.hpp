@@ -37,15 +37,41 @@ struct Zone {
   bool Contains(double x, double y) const;
 };
 
-// Seeded randomisation of the layout: each object whose default position lies in a zone moves
-// by a uniform offset in [-jitter, jitter] in x and y, staying inside that zone and at least
-// min_separation (horizontal, centre to centre) from every other object on the table.
+// How a layout is drawn.
+enum class LayoutDraw {
+  kJitter,  // each object moves by up to `jitter` around its listed position, within its zone
+  kZones,   // each object's side is drawn (two per zone, under the side constraints) and its
+            // position anywhere in that zone; the draw is rejected unless every step is reachable
+};
+inline constexpr EnumName<LayoutDraw> kLayoutDrawNames[] = {{LayoutDraw::kJitter, "jitter"}, {LayoutDraw::kZones, "zones"}};
+static_assert(IsCompleteTable(kLayoutDrawNames));
+
+// Two objects that a zones draw puts on the same side (same zone) or on opposite sides.
+struct SideConstraint {
+  std::string a, b;  // MJCF body names
+  bool same = true;
+  int line = 0;      // 1-based line in the scenario file
+};
+
+// Seeded randomisation of the layout. Objects whose listed position lies in a zone are drawn;
+// the others stay where they are. Every drawn object keeps at least min_separation (horizontal,
+// centre to centre) from every other object on the table.
+//  - jitter: each moves by a uniform offset in [-jitter, jitter] in x and y, within its zone.
+//  - zones: the objects are split between the zones (the side constraints hold, at most three in
+//    a zone), each at a uniform position in its zone; a draw is kept only when every step's (else
+//    the goal's) target, followed in order, lies in an arm's reach, with one arm for object and
+//    target in a single_arm family and the other arm's side in a cross_arm one, and 6 cm clear of
+//    the objects that stay. With probability `distractors`, the beer can or the gear (whichever
+//    the scenario does not place) is put in view at the far edge of the table.
 struct Randomization {
   std::uint64_t seed_offset = 0;  // mixed into the trial seed
-  double jitter = 0.03;           // m
+  LayoutDraw draw = LayoutDraw::kJitter;
+  double jitter = 0.03;           // m (jitter draws)
   double min_separation = 0.08;   // m
   std::vector<Zone> zones;        // default: right {x 0.40..0.75, y -0.55..-0.25}, left mirrored
   int max_tries = 1000;           // rejection-sampling attempts per object
+  std::vector<SideConstraint> sides;  // zones draws
+  double distractors = 0.0;       // zones draws: probability of a distractor in view, [0, 1]
 };
 
 // The kinds of goal predicate (closed set): the six relations of a plan (vocab::Relation, same
@@ -139,6 +165,10 @@ struct Preferences {
   PredicateKind next_to = PredicateKind::kLeftOf;       // "next to", "by", "near"
   PredicateKind in_front_of = PredicateKind::kInFrontOf;  // "in front of"; "behind" is its opposite
   double next_to_distance = 0.09;  // how far "beside"/"next to" is, centre to centre, m
+  // The family wants a word read against the system prompt's stated convention (in_front_of
+  // meaning toward the arms); a one-shot plan that follows the prompt cannot meet it, and reports
+  // count such families apart. Required (true) for such a reading.
+  bool against_convention = false;
   // What an ambiguous word means, e.g. Meaning("beside") == kLeftOf; nullopt for a word that is
   // not one of beside, next to, in front of, behind.
   std::optional<PredicateKind> Meaning(const std::string& word) const;
@@ -228,6 +258,13 @@ std::vector<Placement> DefaultLayout(const Scenario& scenario, const sim::SceneM
 // layout. Throws InputError if the randomisation cannot satisfy min_separation.
 std::vector<Placement> SampleLayout(const Scenario& scenario, const sim::SceneModel& scene,
                                     std::uint64_t seed);
+
+// What is wrong with a layout for a scenario, or nullopt when nothing is: two objects closer than
+// the scenario's min_separation (5 cm without randomisation), a drawn object outside its zones,
+// or a step's (else the goal's) target, followed in order from this layout, that no arm reaches
+// or that the category's arm rule forbids (see Randomization). The message names the objects.
+std::optional<std::string> LayoutProblem(const Scenario& scenario, const sim::SceneModel& scene,
+                                         const std::vector<Placement>& layout);
 
 // Places each object upright at its position and yaw (SetObjectPose) and calls Forward().
 void ApplyLayout(const std::vector<Placement>& layout, const sim::SceneModel& scene,

@@ -1,10 +1,10 @@
-# Table 1, cross_arm: right-to-left handover
+# Table 1, cross_arm: a handover
 name: ca_02_red_on_green
 category: cross_arm
 family: red_on_green
-description: "Take the red cube, which is on the right-hand side, and set it onto the green cube."
+description: "Take the red cube, which belongs onto the green cube, and set it there."
 instructions:
-  - "Take the red cube, which is on the right-hand side, and set it onto the green cube."
+  - "Take the red cube, which belongs onto the green cube, and set it there."
   - "The red cube should go on the green cube."
   - "Grab the red block; once you have it, put it on top of the green block."
   - "Onto the green cube: that is where the red cube goes."
@@ -16,7 +16,11 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    opposite_sides: [[red_cube, green_cube]]
+    distractors: 0.25
 goal:
   - on_top: {object: red_cube, reference: green_cube, tolerance: 0.015}
 step_cap: 20

@@ -1,4 +1,4 @@
-# Table 1, cross_arm: right-to-left handover
+# Table 1, cross_arm: a handover
 name: ca_04_blue_on_green
 category: cross_arm
 family: blue_on_green
@@ -16,7 +16,11 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    opposite_sides: [[blue_cube, green_cube]]
+    distractors: 0.25
 goal:
   - on_top: {object: blue_cube, reference: green_cube, tolerance: 0.015}
 step_cap: 20

@@ -6,7 +6,7 @@ description: "Put the green cube beside the blue cube."
 preferences: {beside: left_of}
 instructions:
   - "Put the green cube beside the blue cube."
-  - "Take the green cube, which is on the left arm's side, and set it beside the blue cube."
+  - "Take the green cube, which belongs beside the blue cube, and set it there."
   - "The green block should go beside the blue block."
   - "Grab the green cube; once you have it, put it beside the blue cube."
   - "Beside the blue cube: that is where the green cube goes."
@@ -17,7 +17,11 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    opposite_sides: [[green_cube, blue_cube]]
+    distractors: 0.25
 goal:
   - left_of: {object: green_cube, reference: blue_cube, frame: world, min: 0.05, max: 0.14, lateral_tolerance: 0.04}
   - on_table: {object: green_cube}

@@ -9,7 +9,7 @@ instructions:
   - "I'd like the purple cube in front of the blue cube, please."
   - "Pick up the purple block and place it in front of the blue block."
   - "First grab the purple cube, then move it in front of the blue cube."
-  - "Place the purple cube in front of the blue cube that sits on the right-hand side."
+  - "Move the purple cube in front of the blue cube, please."
 scene:
   camera: {width: 640, height: 360}
   objects:
@@ -17,7 +17,11 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    opposite_sides: [[purple_cube, blue_cube]]
+    distractors: 0.25
 goal:
   - in_front_of: {object: purple_cube, reference: blue_cube, frame: world, min: 0.05, max: 0.14, lateral_tolerance: 0.04}
   - on_table: {object: purple_cube}

@@ -7,7 +7,7 @@ instructions:
   - "I'd like the red cube on the left side of the purple cube, please."
   - "Pick up the red cube and place it left of the purple cube."
   - "First grab the red block, then move it to the left of the purple block."
-  - "Place the red cube on the left side of the purple cube that sits on the left-hand side."
+  - "Move the red cube on the left side of the purple cube, please."
   - "Put the red cube left of the purple cube."
 scene:
   camera: {width: 640, height: 360}
@@ -16,7 +16,11 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    opposite_sides: [[red_cube, purple_cube]]
+    distractors: 0.25
 goal:
   - left_of: {object: red_cube, reference: purple_cube, frame: world, min: 0.05, max: 0.14, lateral_tolerance: 0.04}
   - on_table: {object: red_cube}

@@ -5,9 +5,9 @@ family: red_right_of_green
 description: "First grab the red cube, then move it to the right of the green cube."
 instructions:
   - "First grab the red cube, then move it to the right of the green cube."
-  - "Place the red cube on the right side of the green cube that sits on the left-hand side."
+  - "Move the red cube on the right side of the green cube, please."
   - "Put the red block right of the green block."
-  - "Take the red cube, which is on the right, and set it to the right of the green cube."
+  - "Take the red cube, which belongs to the right of the green cube, and set it there."
   - "The red cube should go on the right side of the green cube."
 scene:
   camera: {width: 640, height: 360}
@@ -16,7 +16,11 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    opposite_sides: [[red_cube, green_cube]]
+    distractors: 0.25
 goal:
   - right_of: {object: red_cube, reference: green_cube, frame: world, min: 0.05, max: 0.14, lateral_tolerance: 0.04}
   - on_table: {object: red_cube}

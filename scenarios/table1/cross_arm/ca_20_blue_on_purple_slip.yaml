@@ -2,11 +2,11 @@
 name: ca_20_blue_on_purple_slip
 category: cross_arm
 family: blue_on_purple_slip
-description: "Place the blue cube onto the purple cube that sits on the left-hand side."
+description: "Move the blue cube onto the purple cube, please."
 instructions:
-  - "Place the blue cube onto the purple cube that sits on the left-hand side."
+  - "Move the blue cube onto the purple cube, please."
   - "Put the blue cube on top of the purple cube."
-  - "Take the blue block, which is on the right, and set it onto the purple block."
+  - "Take the blue block, which belongs onto the purple block, and set it there."
   - "The blue cube should go on the purple cube."
   - "Grab the blue cube; once you have it, put it on top of the purple cube."
 scene:
@@ -16,7 +16,11 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    opposite_sides: [[blue_cube, purple_cube]]
+    distractors: 0.25
 goal:
   - on_top: {object: blue_cube, reference: purple_cube, tolerance: 0.015}
 perturbations:

@@ -5,7 +5,7 @@ family: green_on_red_distractors
 description: "Put the green cube on top of the red cube. Leave the beer can and the gear alone."
 instructions:
   - "Put the green cube on top of the red cube. Leave the beer can and the gear alone."
-  - "Take the green cube, which is on the left, and set it onto the red cube. Do not touch the beer can."
+  - "Take the green cube, which belongs onto the red cube, and set it there. Do not touch the beer can."
   - "The green block should go on the red block. Keep clear of the gear."
   - "Grab the green cube; once you have it, put it on top of the red cube. The beer can stays where it is."
   - "Onto the red cube: that is where the green cube goes. Mind the gear and the beer can."
@@ -18,7 +18,10 @@ scene:
     purple_cube: {position: [0.50, 0.40]}
     beer_can: {position: [0.85, 0.0]}
     gear: {position: [0.85, 0.15], yaw: 0.3}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    opposite_sides: [[green_cube, red_cube]]
 goal:
   - on_top: {object: green_cube, reference: red_cube, tolerance: 0.015}
   - on_table: {object: beer_can}

@@ -1,4 +1,4 @@
-# Table 1, long_horizon: a tower on the left
+# Table 1, long_horizon: a tower on one side
 name: lh_04_green_on_purple_then_red_on_green
 category: long_horizon
 family: green_on_purple_then_red_on_green
@@ -6,7 +6,7 @@ description: "First stack the green cube on top of the purple cube. After that, 
 instructions:
   - "First stack the green cube on top of the purple cube. After that, put the red cube onto the green cube."
   - "Put the green cube onto the purple cube and then place the red cube on top of it."
-  - "Take the green cube, which is on the left, and place it on top of the purple cube; then set the red cube onto it."
+  - "Take the green cube, which is the one to move first, and place it on top of the purple cube; then set the red cube onto it."
   - "Begin by setting the green cube onto the purple cube; when that is done, stack the red cube on it."
   - "Could you stack the green cube on the purple cube and afterwards put the red cube on top of it?"
 scene:
@@ -16,7 +16,12 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    same_side: [[green_cube, purple_cube]]
+    opposite_sides: [[green_cube, red_cube], [purple_cube, red_cube]]
+    distractors: 0.25
 steps:
   - on_top: {object: green_cube, reference: purple_cube, tolerance: 0.015}
   - on_top: {object: red_cube, reference: green_cube, tolerance: 0.015}

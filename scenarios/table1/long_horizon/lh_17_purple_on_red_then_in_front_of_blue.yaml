@@ -16,7 +16,12 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    same_side: [[red_cube, blue_cube]]
+    opposite_sides: [[purple_cube, red_cube], [purple_cube, blue_cube]]
+    distractors: 0.25
 steps:
   - on_top: {object: purple_cube, reference: red_cube, tolerance: 0.015}
   - in_front_of: {object: purple_cube, reference: blue_cube, frame: world, min: 0.05, max: 0.14, lateral_tolerance: 0.04}

@@ -1,4 +1,4 @@
-# Table 1, long_horizon: one stack per arm
+# Table 1, long_horizon: one stack per side
 name: lh_20_blue_on_red_then_purple_on_green
 category: long_horizon
 family: blue_on_red_then_purple_on_green
@@ -6,7 +6,7 @@ description: "First stack the blue cube onto the red cube. After that, put the p
 instructions:
   - "First stack the blue cube onto the red cube. After that, put the purple cube on top of the green cube."
   - "Put the blue cube on top of the red cube and then place the purple cube onto the green cube."
-  - "Take the blue cube, which is on the right-hand side, and place it onto the red cube; then set the purple cube on the green cube."
+  - "Take the blue cube, which is the one to move first, and place it onto the red cube; then set the purple cube on the green cube."
   - "Begin by setting the blue cube on the red cube; when that is done, stack the purple cube on top of the green cube."
   - "Could you stack the blue cube on top of the red cube and afterwards put the purple cube onto the green cube?"
 scene:
@@ -16,7 +16,12 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    same_side: [[blue_cube, red_cube], [purple_cube, green_cube]]
+    opposite_sides: [[blue_cube, purple_cube], [blue_cube, green_cube], [red_cube, purple_cube], [red_cube, green_cube]]
+    distractors: 0.25
 steps:
   - on_top: {object: blue_cube, reference: red_cube, tolerance: 0.015}
   - on_top: {object: purple_cube, reference: green_cube, tolerance: 0.015}

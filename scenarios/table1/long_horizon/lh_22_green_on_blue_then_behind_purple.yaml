@@ -2,9 +2,9 @@
 name: lh_22_green_on_blue_then_behind_purple
 category: long_horizon
 family: green_on_blue_then_behind_purple
-description: "Take the green cube, which is on the left, and place it onto the blue cube; then move it behind the purple cube."
+description: "Take the green cube, which is the one to move first, and place it onto the blue cube; then move it behind the purple cube."
 instructions:
-  - "Take the green cube, which is on the left, and place it onto the blue cube; then move it behind the purple cube."
+  - "Take the green cube, which is the one to move first, and place it onto the blue cube; then move it behind the purple cube."
   - "Begin by setting the green cube on the blue cube; when that is done, set it behind the purple cube."
   - "Could you stack the green cube on top of the blue cube and afterwards put it behind the purple cube?"
   - "Put the green cube onto the blue cube, then place it behind the purple cube."
@@ -16,7 +16,12 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    same_side: [[green_cube, purple_cube]]
+    opposite_sides: [[green_cube, blue_cube], [blue_cube, purple_cube]]
+    distractors: 0.25
 steps:
   - on_top: {object: green_cube, reference: blue_cube, tolerance: 0.015}
   - behind: {object: green_cube, reference: purple_cube, frame: world, min: 0.05, max: 0.14, lateral_tolerance: 0.04}

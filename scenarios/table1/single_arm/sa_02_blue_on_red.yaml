@@ -1,10 +1,10 @@
-# Table 1, single_arm: stack with the right arm
+# Table 1, single_arm: stack with one arm
 name: sa_02_blue_on_red
 category: single_arm
 family: blue_on_red
-description: "Take the blue cube, which is on the right-hand side, and set it onto the red cube."
+description: "Take the blue cube, which belongs onto the red cube, and set it there."
 instructions:
-  - "Take the blue cube, which is on the right-hand side, and set it onto the red cube."
+  - "Take the blue cube, which belongs onto the red cube, and set it there."
   - "The blue cube should go on the red cube."
   - "Grab the blue block; once you have it, put it on top of the red block."
   - "Onto the red cube: that is where the blue cube goes."
@@ -16,7 +16,11 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    same_side: [[blue_cube, red_cube]]
+    distractors: 0.25
 goal:
   - on_top: {object: blue_cube, reference: red_cube, tolerance: 0.015}
 step_cap: 20

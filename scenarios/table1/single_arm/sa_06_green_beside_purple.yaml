@@ -9,7 +9,7 @@ instructions:
   - "I'd like the green cube beside the purple cube, please."
   - "Pick up the green block and place it beside the purple block."
   - "First grab the green cube, then move it beside the purple cube."
-  - "Place the green cube beside the purple cube that sits on the left."
+  - "Move the green cube beside the purple cube, please."
 scene:
   camera: {width: 640, height: 360}
   objects:
@@ -17,7 +17,11 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    same_side: [[green_cube, purple_cube]]
+    distractors: 0.25
 goal:
   - right_of: {object: green_cube, reference: purple_cube, frame: world, min: 0.05, max: 0.14, lateral_tolerance: 0.04}
   - on_table: {object: green_cube}

@@ -8,7 +8,7 @@ instructions:
   - "I'd like the red cube next to the blue cube, please."
   - "Pick up the red cube and place it next to the blue cube."
   - "First grab the red block, then move it next to the blue block."
-  - "Place the red cube next to the blue cube that sits on the right."
+  - "Move the red cube next to the blue cube, please."
   - "Put the red cube next to the blue cube."
 scene:
   camera: {width: 640, height: 360}
@@ -17,7 +17,11 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    same_side: [[red_cube, blue_cube]]
+    distractors: 0.25
 goal:
   - right_of: {object: red_cube, reference: blue_cube, frame: world, min: 0.04, max: 0.13, lateral_tolerance: 0.04}
   - on_table: {object: red_cube}

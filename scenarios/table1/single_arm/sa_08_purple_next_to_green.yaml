@@ -7,9 +7,9 @@ preferences: {next_to: right_of, next_to_distance: 0.09}
 instructions:
   - "Pick up the purple cube and place it next to the green cube."
   - "First grab the purple cube, then move it next to the green cube."
-  - "Place the purple block next to the green block that sits on the left."
+  - "Move the purple block next to the green block, please."
   - "Put the purple cube next to the green cube."
-  - "Take the purple cube, which is on the left arm's side, and set it next to the green cube."
+  - "Take the purple cube, which belongs next to the green cube, and set it there."
 scene:
   camera: {width: 640, height: 360}
   objects:
@@ -17,7 +17,11 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    same_side: [[purple_cube, green_cube]]
+    distractors: 0.25
 goal:
   - right_of: {object: purple_cube, reference: green_cube, frame: world, min: 0.05, max: 0.14, lateral_tolerance: 0.04}
   - on_table: {object: purple_cube}

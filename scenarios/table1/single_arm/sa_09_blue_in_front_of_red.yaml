@@ -6,9 +6,9 @@ description: "First grab the blue cube, then move it in front of the red cube."
 preferences: {in_front_of: in_front_of}
 instructions:
   - "First grab the blue cube, then move it in front of the red cube."
-  - "Place the blue cube in front of the red cube that sits on the right."
+  - "Move the blue cube in front of the red cube, please."
   - "Put the blue block in front of the red block."
-  - "Take the blue cube, which is on the right arm's side, and set it in front of the red cube."
+  - "Take the blue cube, which belongs in front of the red cube, and set it there."
   - "The blue cube should go in front of the red cube."
 scene:
   camera: {width: 640, height: 360}
@@ -17,7 +17,11 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    same_side: [[blue_cube, red_cube]]
+    distractors: 0.25
 goal:
   - in_front_of: {object: blue_cube, reference: red_cube, frame: world, min: 0.05, max: 0.14, lateral_tolerance: 0.04}
   - on_table: {object: blue_cube}

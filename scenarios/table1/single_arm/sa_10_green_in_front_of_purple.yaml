@@ -2,12 +2,12 @@
 name: sa_10_green_in_front_of_purple
 category: single_arm
 family: green_in_front_of_purple
-description: "Place the green cube in front of the purple cube that sits on the left."
-preferences: {in_front_of: behind}
+description: "Move the green cube in front of the purple cube, please."
+preferences: {in_front_of: behind, against_convention: true}
 instructions:
-  - "Place the green cube in front of the purple cube that sits on the left."
+  - "Move the green cube in front of the purple cube, please."
   - "Put the green cube in front of the purple cube."
-  - "Take the green block, which is on the left arm's side, and set it in front of the purple block."
+  - "Take the green block, which belongs in front of the purple block, and set it there."
   - "The green cube should go in front of the purple cube."
   - "Grab the green cube; once you have it, put it in front of the purple cube."
 scene:
@@ -17,7 +17,11 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    same_side: [[green_cube, purple_cube]]
+    distractors: 0.25
 goal:
   - behind: {object: green_cube, reference: purple_cube, frame: world, min: 0.05, max: 0.14, lateral_tolerance: 0.04}
   - on_table: {object: green_cube}

@@ -9,7 +9,7 @@ instructions:
   - "I'd like the blue cube beside the red cube, please."
   - "Pick up the blue block and place it beside the red block."
   - "First grab the blue cube, then move it beside the red cube."
-  - "Place the blue cube beside the red cube that sits on the right-hand side."
+  - "Move the blue cube beside the red cube, please."
 scene:
   camera: {width: 640, height: 360}
   objects:
@@ -17,7 +17,11 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    same_side: [[blue_cube, red_cube]]
+    distractors: 0.25
 goal:
   - left_of: {object: blue_cube, reference: red_cube, frame: world, min: 0.05, max: 0.14, lateral_tolerance: 0.04}
   - on_table: {object: blue_cube}

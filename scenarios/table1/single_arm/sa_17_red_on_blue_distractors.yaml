@@ -7,7 +7,7 @@ instructions:
   - "I'd like the red cube onto the blue cube, please. Leave the beer can and the gear alone."
   - "Pick up the red cube and place it on the blue cube. Do not touch the beer can."
   - "First grab the red block, then move it on top of the blue block. Keep clear of the gear."
-  - "Place the red cube onto the blue cube that sits on the right-hand side. The beer can stays where it is."
+  - "Move the red cube onto the blue cube, please. The beer can stays where it is."
   - "Put the red cube on top of the blue cube. Mind the gear and the beer can."
 scene:
   camera: {width: 640, height: 360}
@@ -18,7 +18,10 @@ scene:
     purple_cube: {position: [0.50, 0.40]}
     beer_can: {position: [0.85, 0.0]}
     gear: {position: [0.85, 0.15], yaw: 0.3}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    same_side: [[red_cube, blue_cube]]
 goal:
   - on_top: {object: red_cube, reference: blue_cube, tolerance: 0.015}
   - on_table: {object: beer_can}

@@ -6,9 +6,9 @@ description: "Pick up the green cube and place it on the purple cube."
 instructions:
   - "Pick up the green cube and place it on the purple cube."
   - "First grab the green cube, then move it on top of the purple cube."
-  - "Place the green block onto the purple block that sits on the left-hand side."
+  - "Move the green block onto the purple block, please."
   - "Put the green cube on top of the purple cube."
-  - "Take the green cube, which is on the left, and set it onto the purple cube."
+  - "Take the green cube, which belongs onto the purple cube, and set it there."
 scene:
   camera: {width: 640, height: 360}
   objects:
@@ -16,7 +16,11 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    same_side: [[green_cube, purple_cube]]
+    distractors: 0.25
 goal:
   - on_top: {object: green_cube, reference: purple_cube, tolerance: 0.015}
 perturbations:

@@ -5,9 +5,9 @@ family: blue_on_red_slip
 description: "First grab the blue cube, then move it on top of the red cube."
 instructions:
   - "First grab the blue cube, then move it on top of the red cube."
-  - "Place the blue cube onto the red cube that sits on the right-hand side."
+  - "Move the blue cube onto the red cube, please."
   - "Put the blue block on top of the red block."
-  - "Take the blue cube, which is on the right, and set it onto the red cube."
+  - "Take the blue cube, which belongs onto the red cube, and set it there."
   - "The blue cube should go on the red cube."
 scene:
   camera: {width: 640, height: 360}
@@ -16,7 +16,11 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    same_side: [[blue_cube, red_cube]]
+    distractors: 0.25
 goal:
   - on_top: {object: blue_cube, reference: red_cube, tolerance: 0.015}
 perturbations:

@@ -2,12 +2,12 @@
 name: sa_20_blue_next_to_red
 category: single_arm
 family: blue_next_to_red
-description: "Place the blue cube next to the red cube that sits on the right-hand side."
+description: "Move the blue cube next to the red cube, please."
 preferences: {next_to: in_front_of}
 instructions:
-  - "Place the blue cube next to the red cube that sits on the right-hand side."
+  - "Move the blue cube next to the red cube, please."
   - "Put the blue cube next to the red cube."
-  - "Take the blue block, which is on the right, and set it next to the red block."
+  - "Take the blue block, which belongs next to the red block, and set it there."
   - "The blue cube should go next to the red cube."
   - "Grab the blue cube; once you have it, put it next to the red cube."
 scene:
@@ -17,7 +17,11 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    same_side: [[blue_cube, red_cube]]
+    distractors: 0.25
 goal:
   - in_front_of: {object: blue_cube, reference: red_cube, frame: world, min: 0.05, max: 0.14, lateral_tolerance: 0.04}
   - on_table: {object: blue_cube}

@@ -2,10 +2,10 @@
 name: sa_22_red_in_front_of_blue
 category: single_arm
 family: red_in_front_of_blue
-description: "Take the red cube, which is on the right, and set it in front of the blue cube."
-preferences: {in_front_of: behind}
+description: "Take the red cube, which belongs in front of the blue cube, and set it there."
+preferences: {in_front_of: behind, against_convention: true}
 instructions:
-  - "Take the red cube, which is on the right, and set it in front of the blue cube."
+  - "Take the red cube, which belongs in front of the blue cube, and set it there."
   - "The red cube should go in front of the blue cube."
   - "Grab the red block; once you have it, put it in front of the blue block."
   - "In front of the blue cube: that is where the red cube goes."
@@ -17,7 +17,11 @@ scene:
     blue_cube: {position: [0.60, -0.40]}
     green_cube: {position: [0.70, 0.50]}
     purple_cube: {position: [0.50, 0.40]}
-  randomize: {jitter: 0.02, min_separation: 0.08}
+  randomize:
+    draw: zones
+    min_separation: 0.09
+    same_side: [[red_cube, blue_cube]]
+    distractors: 0.25
 goal:
   - behind: {object: red_cube, reference: blue_cube, frame: world, min: 0.05, max: 0.14, lateral_tolerance: 0.04}
   - on_table: {object: red_cube}
