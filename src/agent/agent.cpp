@@ -7,6 +7,7 @@
 #include "kecra/core/text.hpp"
 #include "kecra/llm/llm_error.hpp"
 #include "kecra/perception/description.hpp"
+#include "kecra/perception/lexicon.hpp"
 #include "kecra/render/image_io.hpp"
 
 namespace kecra::agent {
@@ -51,15 +52,20 @@ std::vector<std::string> Texts(const std::vector<vocab::PoseIssue>& issues) {
 
 json AnswerJson(const OperatorAnswer& answer) { return {{"approved", answer.approved}, {"correction", answer.correction}}; }
 
-// True when the instruction names the object: every word of its name but the last (its colour,
-// "beer") appears, or the whole name when it is one word ("gear").
+// True when the instruction names the object as perception reads names: by its colour (or a
+// colour alias: "scarlet" for red) when it has one, else by its noun (or a noun alias: "can").
 bool Names(const std::vector<std::string>& instruction, const std::string& object) {
-  std::vector<std::string> name = Words(object);
-  if (name.size() > 1) name.pop_back();
-  for (const std::string& word : name) {
-    if (std::find(instruction.begin(), instruction.end(), word) == instruction.end()) return false;
+  static const perception::Lexicon lexicon = perception::Lexicon::LoadDefault();
+  std::optional<int> colour, noun;
+  for (const std::string& word : Words(object)) colour = colour ? colour : lexicon.FindColour(word);
+  noun = lexicon.FindNoun(object);
+  for (std::size_t i = 0; i < instruction.size(); ++i) {
+    if (colour && lexicon.FindColour(instruction[i]) == colour) return true;
+    if (colour) continue;
+    if (noun && lexicon.FindNoun(instruction[i]) == noun) return true;
+    if (noun && i + 1 < instruction.size() && lexicon.FindNoun(instruction[i] + " " + instruction[i + 1]) == noun) return true;
   }
-  return !name.empty();
+  return false;
 }
 
 // A thread id as a file name: every character but letters, digits, '-' and '.' becomes '_'
@@ -152,10 +158,12 @@ class KecraAgent::Nodes {
       feedback.push_back("The operator rejected an earlier plan and said: \"" + correction + "\"");
     }
     return {{llm::Role::kSystem, prompts_.Template("plan_tasks.system")},
-            {llm::Role::kUser, prompts_.Render("plan_tasks.user", {{"environment", state.environment},
-                                                                    {"examples", Section(state.task_examples)},
-                                                                    {"feedback", Section(feedback)},
-                                                                    {"instruction", state.instruction}})}};
+            {llm::Role::kUser,
+             prompts_.Render("plan_tasks.user", {{"environment", state.environment},
+                                                 {"examples", Section(state.task_examples)},
+                                                 {"previous_plan", state.task_round > 0 ? vocab::FormatTaskList(state.tasks) : "None."},
+                                                 {"feedback", Section(feedback)},
+                                                 {"instruction", state.instruction}})}};
   }
 
   NodeResult PlanTasks(AgentState& state, const json*) {

@@ -65,6 +65,9 @@ std::vector<std::string> Tokenize(std::string_view input) {
   for (std::size_t at = text.find("\xE2\x80\x99"); at != std::string::npos; at = text.find("\xE2\x80\x99", at)) {
     text.replace(at, 3, "'");
   }
+  for (const char* dash : {"\xE2\x80\x93", "\xE2\x80\x94"}) {  // en and em dashes read as " - "
+    for (std::size_t at = text.find(dash); at != std::string::npos; at = text.find(dash, at)) text.replace(at, 3, " - ");
+  }
   std::vector<std::string> tokens;
   std::string word;
   const auto flush = [&] {
@@ -83,14 +86,20 @@ std::vector<std::string> Tokenize(std::string_view input) {
         flush();
         tokens.push_back("'s");
         ++i;
-      } else if (!word.empty()) {
-        word.push_back('\'');
+      } else if (!word.empty() && i + 1 < text.size() && std::isalpha(static_cast<unsigned char>(text[i + 1]))) {
+        word.push_back('\'');  // "can't", "you've"; a closing quote ("'next to'") ends the word
       } else {
         flush();
       }
     } else if (c == ',' || c == '.' || c == ';' || c == ':' || c == '!' || c == '?') {
       flush();
       tokens.push_back(std::string(1, static_cast<char>(c)));
+    } else if (c == '-' && word.empty() && (i + 1 >= text.size() || text[i + 1] == ' ')) {
+      flush();  // a dash between words ("Wrong cube - I wanted ...") separates clauses like a comma
+      tokens.push_back(",");
+    } else if (c == '=') {
+      flush();
+      tokens.push_back("means");
     } else {
       flush();
     }
@@ -190,12 +199,29 @@ Lexicon LoadLexicon(const std::filesystem::path& path) {
     lex.distance_words = r.Phrases(r.Need(fb, "distance_words"), "feedback.distance_words");
     lex.drop_words = r.Phrases(r.Need(fb, "drop_words"), "feedback.drop_words");
     for (const auto& u : r.Need(fb, "units")) lex.units[u.first.as<std::string>()] = u.second.as<double>();
-    for (const auto& d : r.Need(fb, "offset_directions")) {
-      if (!d.second.IsSequence() || d.second.size() != 2) r.Fail("feedback.offset_directions", "each entry must be [dx, dy]");
-      lex.offset_directions[d.first.as<std::string>()] = {d.second[0].as<double>(), d.second[1].as<double>()};
+    for (const auto& d : r.Need(fb, "offsets")) {
+      const std::string name = d.first.as<std::string>();
+      const YAML::Node shift = r.Need(d.second, "shift");
+      if (!shift.IsSequence() || shift.size() != 2) r.Fail("feedback.offsets." + name + ".shift", "must be [dx, dy]");
+      lex.offsets[name] = {{shift[0].as<double>(), shift[1].as<double>()},
+                           r.Phrases(r.Need(d.second, "phrases"), "feedback.offsets." + name + ".phrases")};
     }
     lex.overshoot_words = r.Phrases(r.Need(fb, "overshoot_words"), "feedback.overshoot_words");
     lex.shortfall_words = r.Phrases(r.Need(fb, "shortfall_words"), "feedback.shortfall_words");
+    lex.state_markers = r.Phrases(r.Need(fb, "state_markers"), "feedback.state_markers");
+    lex.desire_markers = r.Phrases(r.Need(fb, "desire_markers"), "feedback.desire_markers");
+    lex.flip_phrases = r.Phrases(r.Need(fb, "flip_phrases"), "feedback.flip_phrases");
+    lex.wrong_object_cues = r.Phrases(r.Need(fb, "wrong_object_cues"), "feedback.wrong_object_cues");
+    lex.wrong_doings = r.Phrases(r.Need(fb, "wrong_doings"), "feedback.wrong_doings");
+    lex.post_negations = r.Phrases(r.Need(fb, "post_negations"), "feedback.post_negations");
+    lex.missing_step_cues = r.Phrases(r.Need(fb, "missing_step_cues"), "feedback.missing_step_cues");
+    lex.distance_cues = r.Phrases(r.Need(fb, "distance_cues"), "feedback.distance_cues");
+    lex.arm_references = r.Phrases(r.Need(fb, "arm_references"), "feedback.arm_references");
+    lex.arm_complaints = r.Phrases(r.Need(fb, "arm_complaints"), "feedback.arm_complaints");
+    lex.imperative_leads = r.Phrases(r.Need(fb, "imperative_leads"), "feedback.imperative_leads");
+    lex.modals = r.Phrases(r.Need(root, "modals"), "modals");
+    lex.modal_followers = r.Phrases(r.Need(root, "modal_followers"), "modal_followers");
+    lex.instruction_negations = r.Phrases(r.Need(root, "instruction_negations"), "instruction_negations");
   } catch (const YAML::Exception& e) {
     throw InputError("lexicon " + path.string() + ": " + e.what());
   }

@@ -201,6 +201,7 @@ PromptView ReadPrompt(const llm::ChatRequest& request) {
       };
       view.instruction = Trim(get("instruction"));
       view.approved_tasks = get("approved tasks");
+      if (!IsNone(get("previous plan"))) view.previous_tasks = get("previous plan");
       for (const std::string& line : Lines(get("environment"))) {
         const std::string t = Trim(line);
         if (t.rfind("Environment", 0) == 0) view.environment_header = t;

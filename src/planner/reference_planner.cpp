@@ -141,7 +141,7 @@ class Planner {
     }
     std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& [similarity, ex] : ranked) {  // least similar first: the most similar wins
-      ReadFeedback(lex_, ex->feedback, {}, "", ctx_.examples);
+      ReadFeedback(lex_, ex->feedback, {}, "", PlanContext{}, ctx_.examples);
       if (ex->tasks_json.empty()) continue;
       const InstructionParse ex_parse = ParseInstruction(lex_, ex->instruction, {});
       std::vector<TaskEntry> placements;
@@ -160,16 +160,41 @@ class Planner {
         ++k;
       }
     }
-    ReadFeedback(lex_, view_.feedback, view_.objects, last_object, ctx_.now);
+    // What the plan being corrected did: the approved tasks (Generate Poses) or the rejected plan.
+    PlanContext plan;
+    for (const TaskEntry& t : ReadTasks(view_.approved_tasks.empty() ? view_.previous_tasks : view_.approved_tasks)) {
+      if ((t.action == "place" || t.action == "move") && !t.relation.empty()) plan.relation[t.object] = t.relation;
+      if ((t.action == "pick" || t.action == "move") && !plan.arm.count(t.object)) plan.arm[t.object] = t.arm;
+    }
+    ReadFeedback(lex_, view_.feedback, view_.objects, last_object, plan, ctx_.now);
   }
 
   // The steps of the instruction: parsed, else adapted from the most similar example, else a
-  // seeded guess.
+  // seeded guess; then what the feedback changes: the object meant instead of the one moved by
+  // mistake, and the steps it says are still missing.
   std::vector<Step> Steps() {
     InstructionParse parse = ParseInstruction(lex_, view_.instruction, view_.objects);
-    if (parse.understood) return parse.steps;
-    if (auto adapted = Adapt(parse)) return *adapted;
-    return Guess(parse);
+    std::vector<Step> steps = parse.understood ? parse.steps : Adapt(parse).value_or(std::vector<Step>{});
+    if (steps.empty()) steps = Guess(parse);
+    for (Step& s : steps) {
+      if (const auto it = ctx_.now.object_for.find(s.object); it != ctx_.now.object_for.end() && it->second != s.reference) {
+        s.object = it->second;
+        s.note = "the operator meant the " + s.object;
+      }
+    }
+    for (const MissingStep& m : ctx_.now.missing_steps) {
+      const bool planned = std::any_of(steps.begin(), steps.end(), [&](const Step& s) {
+        return s.kind == StepKind::kMove && s.object == m.object && s.reference == m.reference;
+      });
+      if (planned || !position_.count(m.object) || !position_.count(m.reference)) continue;
+      Step s;
+      s.object = m.object;
+      s.relation = m.relation;
+      s.reference = m.reference;
+      s.note = "a step the operator said is missing";
+      steps.push_back(s);
+    }
+    return steps;
   }
 
   // Whether a relation correction for `object` applies to its move relative to `reference`: a

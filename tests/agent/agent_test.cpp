@@ -192,6 +192,17 @@ TEST_F(AgentTest, EmptyInstructionAndUnknownCheckpointAreClearErrors) {
   }
 }
 
+TEST_F(AgentTest, AnInstructionNamingObjectsBySynonymsIsAccepted) {
+  ScriptedChatModel chat({Text(testing::kRedOnBlueTasks)});
+  auto agent = MakeAgent(chat);
+  // Colour words perception accepts for the cubes on the table ("scarlet" red, "navy" blue).
+  const graph::RunOutcome outcome = agent->Start("syn", "stack the scarlet cube upon the navy cube");
+  EXPECT_EQ(outcome.status, graph::RunStatus::kInterrupted);
+  ASSERT_EQ(chat.requests.size(), 1u);
+  EXPECT_NE(chat.UserPrompt(0).find("stack the scarlet cube upon the navy cube"), std::string::npos);
+  EXPECT_THROW(agent->Start("syn2", "put the orange ball in the box"), InputError);
+}
+
 TEST_F(AgentTest, EmptyOperatorAnswerIsAskedAgainAndCostsNoStep) {
   ScriptedChatModel chat({Text(testing::kRedOnBlueTasks), RedOnBluePoses()});
   auto agent = MakeAgent(chat);
@@ -228,8 +239,9 @@ class ReviewRecorder final : public dialogue::Operator {
   dialogue::OperatorAnswer ReviewPoses(const dialogue::PoseReview& review) override {
     texts.push_back(dialogue::FormatPoseReview(review));
     dropped.push_back(review.execution.dropped_objects);
-    answers.push_back(inner_.ReviewPoses(review).correction);
-    return dialogue::OperatorAnswer{answers.back().empty(), answers.back(), std::nullopt};
+    const dialogue::OperatorAnswer answer = inner_.ReviewPoses(review);
+    answers.push_back(answer.approved ? "" : answer.correction);
+    return answer;
   }
   std::string Describe() const override { return inner_.Describe(); }
   std::vector<std::string> texts;

@@ -5,9 +5,19 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <set>
 
+#include "kecra/core/error.hpp"
+#include "kecra/core/paths.hpp"
+#include "kecra/core/text.hpp"
 #include "kecra/scenario/table1.hpp"
 
 namespace kecra::operators {
@@ -69,6 +79,12 @@ dialogue::OperatorAnswer Review(ScriptedOperator& op, const scenario::Scenario& 
 
 bool Has(const std::string& text, const std::string& fragment) { return text.find(fragment) != std::string::npos; }
 
+// True when `text` contains one of the phrases (lower case, as the phrase book writes them).
+bool HasOneOf(const std::string& text, const std::vector<std::string>& phrases) {
+  const std::string lower = Lower(text);
+  return std::any_of(phrases.begin(), phrases.end(), [&](const std::string& p) { return Has(lower, Lower(p)); });
+}
+
 TEST(ScriptedOperatorTest, ApprovesACorrectPlanInEachCategory) {
   {
     const auto& s = Family(scenario::Category::kSingleArm, "red_on_blue");
@@ -116,7 +132,7 @@ TEST(ScriptedOperatorTest, CorrectsBesideAgainstItsPreference) {
   ASSERT_FALSE(wrong.approved);
   EXPECT_EQ(op.last_task_problems().front().kind, TaskProblemKind::kPreference);
   EXPECT_TRUE(Has(wrong.correction, "\"beside\"")) << wrong.correction;
-  EXPECT_TRUE(Has(wrong.correction, "on its left")) << wrong.correction;
+  EXPECT_TRUE(HasOneOf(wrong.correction, Phrasebook::Default().Meanings(scenario::PredicateKind::kLeftOf))) << wrong.correction;
   std::cout << "beside: " << wrong.correction << "\n";
   EXPECT_TRUE(Review(op, s, nullptr, {T(Action::kMove, "red cube", "right", "left_of", "blue cube")}, variant).approved);
 }
@@ -145,8 +161,7 @@ TEST(ScriptedOperatorTest, CorrectsACrossArmPlanWithoutHandover) {
   const auto a = Review(op, s, &w.state, {T(Action::kPick, "red cube", "right"), T(Action::kPlace, "red cube", "right", "on_top", "purple cube")});
   ASSERT_FALSE(a.approved);
   EXPECT_EQ(op.last_task_problems().front().kind, TaskProblemKind::kMissingHandover);
-  EXPECT_TRUE(Has(a.correction, "hand") || Has(a.correction, "pass")) << a.correction;
-  EXPECT_TRUE(Has(a.correction, "red cube")) << a.correction;
+  EXPECT_TRUE(Has(a.correction, "red cube") || Has(a.correction, "purple cube")) << a.correction;
 }
 
 TEST(ScriptedOperatorTest, CorrectsALongHorizonPlanThatSkipsTheHandover) {
@@ -180,14 +195,15 @@ TEST(ScriptedOperatorTest, CorrectsMissingStepsWrongObjectsAndReferences) {
   const auto reference = Review(op2, single, nullptr, {T(Action::kPick, "red cube", "right"), T(Action::kPlace, "red cube", "right", "left_of", "blue cube")});
   ASSERT_FALSE(reference.approved);
   EXPECT_EQ(op2.last_task_problems().front().kind, TaskProblemKind::kWrongRelation);
-  EXPECT_TRUE(Has(reference.correction, "on top of the blue cube")) << reference.correction;
+  EXPECT_TRUE(Has(reference.correction, "red cube")) << reference.correction;
+  EXPECT_EQ(op2.last_task_problems().front().want, scenario::PredicateKind::kOnTop);
   const auto unknown = Review(op2, single, nullptr, {T(Action::kMove, "yellow cube", "right", "on_top", "blue cube")});
   ASSERT_FALSE(unknown.approved);
   EXPECT_EQ(op2.last_task_problems().front().kind, TaskProblemKind::kUnknownObject);
   EXPECT_TRUE(Has(unknown.correction, "yellow cube")) << unknown.correction;
   const auto empty = Review(op2, single, nullptr, {});
   EXPECT_FALSE(empty.approved);
-  EXPECT_TRUE(Has(empty.correction, "red cube on top of the blue cube")) << empty.correction;
+  EXPECT_TRUE(Has(empty.correction, "red cube") && Has(empty.correction, "blue cube")) << empty.correction;
 }
 
 TEST(ScriptedOperatorTest, SameSeedSameWordsDifferentSeedsVary) {
@@ -219,8 +235,8 @@ TEST(ScriptedOperatorTest, ReviewPosesApprovesAHeldGoalAndMeasuresAMiss) {
   w.Put("red_cube", blue + Vec3(-0.03, 0, 0.05));  // 3 cm towards the arms
   const auto miss = op.ReviewPoses(review);
   ASSERT_FALSE(miss.approved);
-  EXPECT_TRUE(Has(miss.correction, "3.0 cm")) << miss.correction;
-  EXPECT_TRUE(Has(miss.correction, "towards the arms")) << miss.correction;
+  EXPECT_TRUE(Has(miss.correction, "3.0 cm") || Has(miss.correction, "off centre")) << miss.correction;
+  EXPECT_LT(op.last_pose_problems().front().offset.x(), -0.025);  // towards the arms
   std::cout << "miss: " << miss.correction << "\n";
   EXPECT_EQ(op.last_pose_problems().front().kind, PoseProblemKind::kMissedOnTop);
   EXPECT_NEAR(op.last_pose_problems().front().distance, 0.03, 1e-3);
@@ -249,15 +265,65 @@ TEST(ScriptedOperatorTest, ReviewPosesSaysWrongSideAndDistanceForBeside) {
   const auto side = op.ReviewPoses(review);
   ASSERT_FALSE(side.approved);
   EXPECT_EQ(op.last_pose_problems().front().kind, PoseProblemKind::kWrongSide);
-  EXPECT_TRUE(Has(side.correction, "left of")) << side.correction;
+  EXPECT_TRUE(Has(side.correction, "blue cube")) << side.correction;
   std::cout << "side: " << side.correction << "\n";
   w.Put("red_cube", blue + Vec3(0, 0.25, 0));
   const auto far = op.ReviewPoses(review);
   ASSERT_FALSE(far.approved);
   EXPECT_EQ(op.last_pose_problems().front().kind, PoseProblemKind::kTooFar);
-  EXPECT_TRUE(Has(far.correction, "25.0 cm")) << far.correction;
+  EXPECT_TRUE(Has(far.correction, "red cube")) << far.correction;
+  EXPECT_NEAR(op.last_pose_problems().front().distance, 0.25 - 0.14, 0.005);
   dialogue::PoseReview blind;
   EXPECT_FALSE(op.ReviewPoses(blind).approved);
+}
+
+}  // namespace
+}  // namespace kecra::operators
+
+namespace kecra::operators {
+namespace {
+
+// The phrase book (assets/operator/phrases.yaml): at least six wordings of every message, filled
+// templates never keep a brace, and a bad file is refused naming the key.
+TEST(PhrasebookTest, EveryMessageHasSixWordingsAndFillsCleanly) {
+  const Phrasebook& book = Phrasebook::Default();
+  for (const auto& [kind, templates] : book.kinds()) {
+    const bool piece = kind.rfind("where_", 0) == 0 || kind == "reach_handover_hint";
+    EXPECT_GE(templates.size(), piece ? 4u : 6u) << kind;
+    for (const std::string& t : templates) {
+      const std::string filled = FillTemplate(t, {{"object", "red cube"}, {"arm", "left"}, {"other", "right"}, {"reference", "blue cube"},
+                                                  {"got", "to the right of it"}, {"want", "on top of"}, {"word", "\"beside\""},
+                                                  {"meaning", "on its left"}, {"n", "2"}, {"target", "on top of the blue cube"},
+                                                  {"step", "the red cube on the blue cube"}, {"step_verb", "put the red cube on the blue cube"},
+                                                  {"goal", "the red cube on top of the blue cube"}, {"o", "red cube"}, {"r", "blue cube"},
+                                                  {"d", "2.5"}, {"where", "2.5 cm to the left"}, {"rel", "left of"}, {"opp", "right of"},
+                                                  {"along", "4.0"}, {"away", "12.0"}, {"deg", "80"}});
+      EXPECT_EQ(filled.find('{'), std::string::npos) << kind << ": " << filled;
+      EXPECT_TRUE(piece || filled[0] == '"' || std::isupper(static_cast<unsigned char>(filled[0]))) << filled;
+    }
+  }
+  for (const char* kind : {"approve_tasks", "wrong_relation", "wrong_object", "unreachable", "missing_handover", "step_to_do",
+                           "missed_on_top_offset", "dropped", "approve_result"}) {
+    EXPECT_TRUE(book.kinds().count(kind)) << kind;
+  }
+  const auto dir = std::filesystem::temp_directory_path() / ("kecra_phrases_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  {  // the real file with one template using a placeholder its kind does not have
+    std::ifstream in(AssetPath("operator/phrases.yaml"));
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string first = "approve_tasks:\n  - \"";
+    ASSERT_NE(text.find(first), std::string::npos);
+    text.insert(text.find(first) + first.size(), "{colour} ");
+    std::ofstream(dir / "bad.yaml") << text;
+  }
+  try {
+    Phrasebook::Load(dir / "bad.yaml");
+    FAIL() << "no exception";
+  } catch (const kecra::InputError& e) {
+    EXPECT_TRUE(Has(e.what(), "approve_tasks")) << e.what();
+    EXPECT_TRUE(Has(e.what(), "{colour}")) << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

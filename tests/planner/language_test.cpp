@@ -81,7 +81,7 @@ TEST(PlannerLanguageTest, ReadsPreferencesReachAndCorrectionsInFeedback) {
                {"by beside I mean on its left", "next to means within 8 cm",
                 "The right arm can't reach the purple cube, hand it over first.",
                 "the red cube is 3 cm short of the blue cube's top centre", "the green cube dropped"},
-               Objects(), "red cube", kb);
+               Objects(), "red cube", PlanContext{}, kb);
   EXPECT_EQ(kb.preference.at("beside"), "left_of");
   EXPECT_NEAR(kb.distance.at("next to"), 0.065, 1e-9);
   EXPECT_TRUE(kb.unreachable.count({"right", "purple cube"}));
@@ -90,18 +90,52 @@ TEST(PlannerLanguageTest, ReadsPreferencesReachAndCorrectionsInFeedback) {
   EXPECT_TRUE(kb.dropped.count("green cube"));
   FeedbackKnowledge pose;
   ReadFeedback(Lex(), {"the red cube is 2.5 cm off the blue cube's top centre, 2.5 cm towards the arms and 1.0 cm to the right."},
-               Objects(), "red cube", pose);
+               Objects(), "red cube", PlanContext{}, pose);
   EXPECT_NEAR(pose.target_shift.at("red cube").x, 0.025, 1e-9);
   EXPECT_NEAR(pose.target_shift.at("red cube").y, 0.01, 1e-9);
   FeedbackKnowledge side;
-  ReadFeedback(Lex(), {"wrong side: the red cube is to the right of the blue cube; I want it to the left of it, about 9 cm away."},
-               Objects(), "red cube", side);
-  EXPECT_EQ(side.preference.at("*"), "left_of");
-  EXPECT_FALSE(side.relation_for.count("red cube"));
+  ReadFeedback(Lex(), {"it sits to the right of the blue cube now; I want it on the left, about 9 cm away."}, Objects(), "red cube",
+               PlanContext{}, side);
+  EXPECT_EQ(side.relation_for.at("red cube"), "left_of");
+  EXPECT_TRUE(side.excluded.at("red cube").count("right_of"));
   EXPECT_NEAR(side.distance.at("*"), 0.09, 1e-9);
   FeedbackKnowledge fix;
-  ReadFeedback(Lex(), {"No, it should go to the right of the blue cube."}, Objects(), "red cube", fix);
+  ReadFeedback(Lex(), {"No, it should go to the right of the blue cube."}, Objects(), "red cube", PlanContext{}, fix);
   EXPECT_EQ(fix.relation_for.at("red cube"), "right_of");
+}
+
+// The misreadings an audit found, pinned: "the other side" against the plan, negation scope,
+// a sentence-initial relation, a correction that states the wrong result after the wanted one,
+// and the modal "can".
+TEST(PlannerLanguageTest, TheAuditsMisreadingsStayFixed) {
+  PlanContext plan;
+  plan.relation["red cube"] = "right_of";
+  for (const char* other : {"no, put it on the other side", "not that side, the other one", "flip it to the opposite side"}) {
+    FeedbackKnowledge kb;
+    ReadFeedback(Lex(), {other}, Objects(), "red cube", plan, kb);
+    EXPECT_EQ(kb.relation_for["red cube"], "left_of") << other;
+  }
+  FeedbackKnowledge scope;
+  ReadFeedback(Lex(), {"that's wrong, the red cube should be left of the blue one"}, Objects(), "red cube", plan, scope);
+  EXPECT_EQ(scope.relation_for["red cube"], "left_of");
+  EXPECT_EQ(scope.reference_for["red cube"], "blue cube");
+  FeedbackKnowledge initial;
+  ReadFeedback(Lex(), {"Nope. Left of the blue cube."}, Objects(), "red cube", plan, initial);
+  EXPECT_EQ(initial.relation_for["red cube"], "left_of");
+  EXPECT_FALSE(initial.relation_for.count("blue cube"));
+  FeedbackKnowledge spot;
+  ReadFeedback(Lex(), {"wrong spot: I asked for the red cube left of the blue cube; the plan puts it to the right of it"},
+               Objects(), "red cube", plan, spot);
+  EXPECT_EQ(spot.relation_for["red cube"], "left_of");
+  const InstructionParse modal = ParseInstruction(Lex(), "can the purple one be placed on the red one?", Objects());
+  ASSERT_TRUE(modal.understood);
+  ASSERT_EQ(modal.steps.size(), 1u);
+  EXPECT_EQ(modal.steps[0].object, "purple cube");
+  EXPECT_EQ(modal.steps[0].reference, "red cube");
+  const InstructionParse synonyms = ParseInstruction(Lex(), "stack the scarlet cube upon the navy cube", Objects());
+  ASSERT_TRUE(synonyms.understood);
+  EXPECT_EQ(synonyms.steps[0].object, "red cube");
+  EXPECT_EQ(synonyms.steps[0].reference, "blue cube");
 }
 
 TEST(PlannerLanguageTest, SimilarityMasksObjectWords) {

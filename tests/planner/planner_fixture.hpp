@@ -70,11 +70,12 @@ inline llm::ChatRequest Request(const std::string& system, const std::string& us
 }
 
 inline llm::ChatRequest PlanTasks(const std::string& instruction, const std::string& environment,
-                                  const std::string& feedback = "None", const std::string& examples = "None") {
+                                  const std::string& feedback = "None", const std::string& examples = "None",
+                                  const std::string& previous_plan = "None.") {
   return Request(ReadAsset("plan_tasks.system.txt"),
                  Fill(ReadAsset("plan_tasks.user.txt"),
-                      {{"environment", environment}, {"examples", examples}, {"feedback", feedback},
-                       {"instruction", instruction}}));
+                      {{"environment", environment}, {"examples", examples}, {"previous_plan", previous_plan},
+                       {"feedback", feedback}, {"instruction", instruction}}));
 }
 
 inline llm::ChatRequest GeneratePoses(const std::string& instruction, const std::string& environment,

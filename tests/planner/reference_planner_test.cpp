@@ -161,8 +161,7 @@ TEST_F(ReferencePlannerTest, ReadsFeedbackAsTheAgentQuotesIt) {
   const std::string env = Environment(DefaultLayout());
   const auto beside = Answer(testing::PlanTasks(
       "Put the red cube beside the blue cube.", env,
-      "- The operator rejected an earlier plan and said: \"not quite: when I say beside I mean behind it. The red cube "
-      "goes behind the blue cube.\""));
+      "- The operator rejected an earlier plan and said: \"hm, by beside I mean behind it, towards the arms.\""));
   EXPECT_EQ(Relation(beside), "behind") << beside.dump();
   // At Confirm Poses: the executed result was on the wrong side; the new poses follow the feedback
   // even though the approved task list says right_of.
@@ -170,8 +169,8 @@ TEST_F(ReferencePlannerTest, ReadsFeedbackAsTheAgentQuotesIt) {
       R"({"tasks": [{"action": "pick", "object": "red cube", "arm": "right", "description": "p"}, {"action": "place", "object": "red cube", "arm": "right", "relation": "right_of", "reference": "blue cube", "description": "q"}]})";
   const auto poses = Answer(testing::GeneratePoses(
       "Put the red cube beside the blue cube.", env, tasks,
-      "- After the previous execution the operator said: \"wrong side: the red cube is to the right of the blue cube; I "
-      "want it to the left of it, about 8 cm away.\""))["poses"];
+      "- After the previous execution the operator said: \"it ended up on the right of the blue cube; I "
+      "want it on its left, about 8 cm away.\""))["poses"];
   ASSERT_EQ(poses.size(), 8u);
   EXPECT_NEAR(poses[4][1].get<double>(), 0.1 + 0.08, 1e-9) << poses.dump();  // blue at y 0.1 (right frame)
 }

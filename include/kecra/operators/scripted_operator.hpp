@@ -1,4 +1,5 @@
-// The benchmark's scripted operator: a seeded stand-in for the person at the two checkpoints. It
+// The benchmark's scripted operator: a seeded stand-in for the person at the two checkpoints, in
+// the words of its phrase book (assets/operator/phrases.yaml, written apart from the planner). It
 // knows the scenario's goal and its hidden preferences (what "beside", "next to" and "in front of"
 // mean to it, how close "next to" is), and it sees only what a person would: the proposed task
 // list, the table (the physics state) and the execution events. It never sees prompts or a
@@ -7,12 +8,14 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "kecra/core/enum_names.hpp"
 #include "kecra/dialogue/operator.hpp"
+#include "kecra/operators/phrasebook.hpp"
 #include "kecra/scenario/scenario.hpp"
 #include "kecra/sim/scene.hpp"
 #include "kecra/vocab/task.hpp"
@@ -57,6 +60,7 @@ struct TaskProblem {
   std::string got;         // what the plan has instead (a relation, a reference or an object)
   scenario::PredicateKind want = scenario::PredicateKind::kOnTop;  // the relation the goal wants
   std::string word;        // kPreference: the ambiguous word of the instruction, e.g. "beside"
+  std::optional<scenario::PredicateKind> got_kind;  // kWrongRelation, kPreference: the relation the plan used
 };
 
 // What is wrong with the executed result (closed set).
@@ -85,8 +89,9 @@ struct PoseProblem {
 // The scripted operator. Construct one per trial (the seed picks its words).
 class ScriptedOperator : public dialogue::Operator {
  public:
-  // `scene` and `scenario` must outlive the operator. `seed` seeds the template choices
-  // (SeedFor(seed, "operator/" + scenario name)); the same seed gives the same words.
+  // `scene` and `scenario` must outlive the operator. `seed` seeds the template choices, per review
+  // (SeedFor(seed, "operator/<scenario>/<tasks|poses>/<round>")): the same seed and review give the
+  // same words, also after a resume or a rewind.
   ScriptedOperator(const sim::SceneModel& scene, const scenario::Scenario& scenario, std::uint64_t seed);
 
   // Checks a task list against the goal, the steps and the arms' reach on the table `world` (the
@@ -110,16 +115,27 @@ class ScriptedOperator : public dialogue::Operator {
   const std::vector<PoseProblem>& last_pose_problems() const { return last_pose_problems_; }
 
  private:
-  // The correction for one task problem, from a randomly chosen template.
+  // The correction for one task problem, in the words of the phrase book.
   std::string Say(const TaskProblem& problem);
+  // A template of `kind` chosen by the seeded generator, filled with `values`.
+  std::string Say(const std::string& kind, const std::map<std::string, std::string>& values);
+  // One of the phrase book's ways to say a relation before "the blue cube".
+  std::string Rel(scenario::PredicateKind kind);
+  // Where an object is against where it should be ("2.5 cm towards the arms and 1.0 cm to the
+  // right"); `offset` = actual - wanted, world, m.
+  std::string Where(const Vec3& offset);
   // One of the templates, chosen by the seeded generator.
   const std::string& Pick(const std::vector<std::string>& templates);
+  // Seeds the generator for one review from the operator's seed, the stage and the round, so that
+  // the same review (resumed or rewound) gets the same words.
+  void Reseed(const char* stage, int round);
   // World position (m) of an object as the operator sees it on the table `world` (null: the
   // scenario's default layout).
   Vec3 SeenPosition(int object, const sim::SceneState* world) const;
 
   const sim::SceneModel& scene_;
   const scenario::Scenario& scenario_;
+  const Phrasebook& book_;
   std::uint64_t seed_;
   std::mt19937_64 rng_;
   std::vector<TaskProblem> last_task_problems_;

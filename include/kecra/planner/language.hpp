@@ -45,6 +45,11 @@ InstructionParse ParseInstruction(const Lexicon& lexicon, std::string_view instr
                                   const std::vector<EnvObject>& objects);
 
 // What the feedback (and the examples' feedback) says.
+// A move the operator says is still to do: `object` `relation` `reference`.
+struct MissingStep {
+  std::string object, relation, reference;
+};
+
 struct FeedbackKnowledge {
   std::map<std::string, std::string> preference;  // relation group -> relation ("beside" -> left_of)
   std::map<std::string, double> distance;         // relation group -> offset, m ("next to" -> 0.065)
@@ -57,13 +62,22 @@ struct FeedbackKnowledge {
   std::map<std::string, Point> target_shift;       // object -> shift of its target, m (frame axes)
   std::map<std::string, double> shortfall;         // object -> m it stopped short of its target
   std::set<std::string> dropped;                   // objects said to have dropped
+  std::map<std::string, std::string> object_for;   // object moved by mistake -> the object meant
+  std::vector<MissingStep> missing_steps;           // moves the operator says are still to do
+};
+
+// What the plan being corrected does with each object (from the approved task list, or the
+// rejected one the prompt shows): what "the other side", "that arm" refer to.
+struct PlanContext {
+  std::map<std::string, std::string> relation;  // object -> relation of its last placement
+  std::map<std::string, std::string> arm;       // object -> arm that picks it
 };
 
 // Reads feedback sentences into `knowledge` (later sentences override earlier ones).
 // `last_object` is the object "it" refers to when a sentence names none.
 void ReadFeedback(const Lexicon& lexicon, const std::vector<std::string>& lines,
                   const std::vector<EnvObject>& objects, const std::string& last_object,
-                  FeedbackKnowledge& knowledge);
+                  const PlanContext& plan, FeedbackKnowledge& knowledge);
 
 // Jaccard similarity of two instructions' words, with object words (colours, nouns) masked.
 double InstructionSimilarity(const Lexicon& lexicon, std::string_view a, std::string_view b);

@@ -43,9 +43,24 @@ struct Lexicon {
   std::vector<Phrase> distance_words;
   std::vector<Phrase> drop_words;
   std::map<std::string, double> units;  // unit word -> metres
-  std::map<std::string, std::pair<double, double>> offset_directions;  // word -> (dx, dy), frame axes
+  // Offset directions: name -> (unit shift (dx, dy) in the frame axes, the phrases that say it).
+  std::map<std::string, std::pair<std::pair<double, double>, std::vector<Phrase>>> offsets;
   std::vector<Phrase> overshoot_words;
   std::vector<Phrase> shortfall_words;
+  std::vector<Phrase> state_markers;       // a clause that says how things are now ("it's", "you put")
+  std::vector<Phrase> desire_markers;      // a clause that says how they should be ("should", "I want")
+  std::vector<Phrase> flip_phrases;        // "the other side", "flip it": the opposite of the plan's relation
+  std::vector<Phrase> wrong_object_cues;   // "wrong cube", "I meant", "not that one"
+  std::vector<Phrase> wrong_doings;        // "you moved", "you grabbed": the object after it was the wrong one
+  std::vector<Phrase> post_negations;      // "the left side is off limits": a refusal after the relation
+  std::vector<Phrase> missing_step_cues;   // "still", "you forgot", "what about"
+  std::vector<Phrase> distance_cues;       // "apart", "between", "centre to centre"
+  std::vector<Phrase> arm_references;      // "that arm", "the arm you picked": the plan's arm
+  std::vector<Phrase> arm_complaints;      // a reach complaint only when an arm is named ("too far from")
+  std::vector<Phrase> imperative_leads;    // words before an imperative verb ("please", "just")
+  std::vector<Phrase> modals;              // "can", "could": a modal, not the can noun, before...
+  std::vector<Phrase> modal_followers;     // ...one of these ("you", "the", "it")
+  std::vector<Phrase> instruction_negations;  // a clause of an instruction that asks for nothing ("don't", "without")
 
   // The relation group a name refers to ("beside"), or nullptr.
   const RelationGroup* FindGroup(std::string_view name) const;

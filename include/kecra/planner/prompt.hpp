@@ -50,6 +50,7 @@ struct PromptView {
   std::vector<std::string> feedback;  // operator feedback lines, oldest first ("None" dropped)
   std::vector<PromptExample> examples;  // retrieved examples or demonstrations
   std::string approved_tasks;  // Generate Poses: the "## Approved tasks" text
+  std::string previous_tasks;  // Plan Tasks: the "## Previous plan" the operator rejected (empty: none)
   // One entry per re-ask / fix turn after the first user message, oldest first: the problem lines.
   std::vector<std::vector<std::string>> fix_rounds;
   // The content the seeded choices depend on: environment, examples (or demonstrations), feedback
