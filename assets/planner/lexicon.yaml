@@ -54,6 +54,14 @@ synonyms:
   cog: gear
   cogs: gear
   cannot: can't
+  # "right" that is no direction
+  right now: now
+  right away: now
+  all right: ok
+  alright: ok
+  that's right: that is correct
+  right there: there
+  right here: here
   why don't you: please
   don't forget to: remember to
   do not forget to: remember to
@@ -240,7 +248,7 @@ feedback:
                       i meant, i wanted, i asked for, should have been, supposed to move, isn't the one, not the one,
                       the one i meant, not this one, by mistake, meant to be, it was meant]
   wrong_doings: [you moved, you picked, you grabbed, you took, you've moved, you used, you've picked, you've taken,
-                 that's the, that is the, put the, leave the, you're moving, you are moving, you moved up]
+                 that's the, that is the, you're moving, you are moving]
   post_negations: [off limits, not allowed, is forbidden, is out, no good, is wrong, isn't allowed]
   missing_step_cues: [still, yet, forgot, forget, skipped, skip, missing, missed, one more, what about, haven't,
                       hasn't, didn't, too, also, supposed to, last step, left out, not done, remains, remaining,

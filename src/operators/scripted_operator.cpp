@@ -293,11 +293,28 @@ dialogue::OperatorAnswer ScriptedOperator::ReviewTasks(const dialogue::TaskRevie
 std::vector<PoseProblem> ScriptedOperator::CheckResult(const sim::SceneState& world, const motion::ExecutionReport* execution) {
   std::vector<PoseProblem> out;
   const scenario::GoalResult goal = scenario::EvaluateGoal(scenario_.goal, scene_, world);
-  if (goal.all_hold) return out;
   const auto name_of = [&](const std::string& body) {
     const auto i = scene_.FindObject(body);
     return i ? scene_.objects()[static_cast<std::size_t>(*i)].display_name : body;
   };
+  if (goal.all_hold) {
+    // The end looks right, but the operator saw a cube of an earlier step drop on the way and that
+    // step does not hold now: it was never done. It asks for that step again.
+    for (std::size_t k = 0; execution != nullptr && k + 1 < scenario_.steps.size(); ++k) {
+      for (const scenario::Predicate& p : scenario_.steps[k].predicates) {
+        const int subject = *scene_.FindObject(p.objects[0]);
+        const bool dropped = std::find(execution->dropped_objects.begin(), execution->dropped_objects.end(), subject) !=
+                             execution->dropped_objects.end();
+        if (!dropped || scenario::EvaluatePredicate(p, scene_, world).holds || p.reference.empty()) continue;
+        const std::string step = "the " + name_of(p.objects[0]) + " " + Rel(p.kind) + " the " + name_of(p.reference);
+        const std::string verb = "put " + step;
+        out.push_back({PoseProblemKind::kStepUndone, name_of(p.objects[0]), name_of(p.reference), 0.0, Vec3::Zero(),
+                       Say("missing_step", {{"step", step}, {"step_verb", verb}})});
+        return out;
+      }
+    }
+    return out;
+  }
   const auto pos = [&](const std::string& body) { return world.ObjectPose(*scene_.FindObject(body)).position; };
   const double table = scene_.table_top_z();
   // Objects concerned by failing predicates.

@@ -650,6 +650,10 @@ bool IsReference(const FeedbackSentence& s, const std::vector<RelationMention>& 
   if (item.pos > 0 && (s.t[item.pos - 1] == "of" || (item.pos > 1 && s.t[item.pos - 1] == "the" && s.t[item.pos - 2] == "of"))) {
     return true;
   }
+  // After any relation phrase, an ambiguous one ("next to the red cube") included.
+  for (const Item& r : s.items) {
+    if (r.type == Item::kRelation && item.pos >= r.pos + r.len && item.pos <= r.pos + r.len + 1) return true;
+  }
   return std::any_of(relations.begin(), relations.end(), [&](const RelationMention& r) {
     return item.pos >= r.pos + r.len && item.pos <= r.pos + r.len + 2;
   });
@@ -775,6 +779,7 @@ void ReadFeedback(const Lexicon& lex, const std::vector<std::string>& lines, con
     StemVerbs(lex, all);
     const bool shortfall_line = Contains(all, lex.shortfall_words);
     const bool missing_line = Contains(all, lex.missing_step_cues);
+    const bool handover_line = Contains(all, lex.handover_requests);
     std::vector<std::vector<std::string>> sentences(1);
     for (const auto& w : all) {
       if (w == "." || w == ";" || w == "!" || w == "?") sentences.emplace_back();
@@ -782,6 +787,7 @@ void ReadFeedback(const Lexicon& lex, const std::vector<std::string>& lines, con
     }
     std::optional<std::string> line_reference;  // the last named reference of the line
     std::optional<std::string> rejected;        // an object said to be the wrong one, waiting for the right one
+    std::set<std::string> line_objects;         // what the line's sentences are about
     for (auto& tokens : sentences) {
       if (tokens.empty()) continue;
       const FeedbackSentence s = ReadSentence(lex, res, std::move(tokens));
@@ -794,6 +800,7 @@ void ReadFeedback(const Lexicon& lex, const std::vector<std::string>& lines, con
         }
       }
       if (object.empty()) object = it_object;
+      if (!object.empty()) line_objects.insert(object);
       const auto planned_arm = [&]() -> std::optional<std::string> {
         const auto it = plan.arm.find(object);
         return it == plan.arm.end() ? std::nullopt : std::optional<std::string>(it->second);
@@ -817,7 +824,18 @@ void ReadFeedback(const Lexicon& lex, const std::vector<std::string>& lines, con
       }
       if (s.Has(lex.reach_complaints) || (arm && s.Has(lex.arm_complaints)) || (arm_reference && !handover && !arm)) {
         if (!arm && (arm_reference || s.Has(lex.reach_complaints))) arm = planned_arm();
-        if (arm) kb.unreachable.insert({*arm, object});
+        // With a handover asked for in the line, the arm cannot reach where the object goes, not
+        // the object: a handover, no arm ruled out for the pick.
+        bool about_object = !handover_line;  // "can't reach the purple cube": the object itself
+        for (std::size_t at = s.Find(lex.reach_complaints); at != std::string::npos && !about_object;
+             at = s.Find(lex.reach_complaints, at + 1)) {
+          for (const Item& i : s.items) {
+            const bool names = (i.type == Item::kMention && i.value == object) || i.type == Item::kAnaphora;
+            about_object = about_object || (names && i.pos > at && i.pos <= at + MatchAt(s.t, at, lex.reach_complaints) + 2);
+          }
+        }
+        if (arm && about_object) kb.unreachable.insert({*arm, object});
+        if (handover_line) kb.force_handover.insert(object);
         if (handover) kb.force_handover.insert(object);
         it_object = object;
         continue;
@@ -877,7 +895,9 @@ void ReadFeedback(const Lexicon& lex, const std::vector<std::string>& lines, con
                                    s.Find(lex.negations) != std::string::npos && s.Find(lex.negations) < i.pos;
         named.push_back({i.value, Negated(lex, s, i.pos) && !after_instead, after_doing});
       }
-      const bool placement = std::any_of(relations.begin(), relations.end(), [&](const RelationMention& r) {
+      const bool placement = std::any_of(s.items.begin(), s.items.end(), [&](const Item& r) {
+        return r.type == Item::kRelation && MentionAfter(s, r.pos + r.len).has_value();
+      }) || std::any_of(relations.begin(), relations.end(), [&](const RelationMention& r) {
         return MentionAfter(s, r.pos + r.len).has_value();
       });
       const bool cue = s.Has(lex.wrong_object_cues) || negated_pointer;
@@ -896,6 +916,7 @@ void ReadFeedback(const Lexicon& lex, const std::vector<std::string>& lines, con
         }
         if (!meant.empty() && !wrong.empty() && (cue || contrast || rejected)) {
           kb.object_for[wrong] = meant;
+          line_objects.insert(meant);
           rejected.reset();
           it_object = meant;
           object = meant;
@@ -962,6 +983,7 @@ void ReadFeedback(const Lexicon& lex, const std::vector<std::string>& lines, con
       if (sentence_reference) line_reference = sentence_reference;
       it_object = object;
     }
+    if (!line_objects.empty()) kb.last_line_objects = line_objects;
   }
 }
 

@@ -25,6 +25,7 @@ constexpr double kApproach = 0.10;       // m above a grasp or place point
 constexpr double kLift = 0.12;           // m above the grasp point after closing
 constexpr double kOnTop = 0.052;         // m from a lower cube's centre to the upper one's
 constexpr double kTableCentreZ = 0.012;  // m, centre of a cube placed on the table
+constexpr double kMaxCompensation = 0.04;  // m: the largest reported miss compensated as a bias
 // The handover point (world (0.35, 0, 1.15)) in the right arm's base frame.
 constexpr Point kHandoverRight{0.35, 0.5, 0.12};
 
@@ -160,13 +161,30 @@ class Planner {
         ++k;
       }
     }
-    // What the plan being corrected did: the approved tasks (Generate Poses) or the rejected plan.
+    // What is being corrected: at Plan Tasks the rejected plan's relations; at Generate Poses,
+    // after an execution, where each placed object stands now against its reference ("the other
+    // side" is the side opposite to the one it ended on). The arms are the plan's.
     PlanContext plan;
-    for (const TaskEntry& t : ReadTasks(view_.approved_tasks.empty() ? view_.previous_tasks : view_.approved_tasks)) {
-      if ((t.action == "place" || t.action == "move") && !t.relation.empty()) plan.relation[t.object] = t.relation;
+    const bool executed = !view_.approved_tasks.empty();
+    for (const TaskEntry& t : ReadTasks(executed ? view_.approved_tasks : view_.previous_tasks)) {
+      if ((t.action == "place" || t.action == "move") && !t.relation.empty()) {
+        plan.relation[t.object] = executed ? SideNow(t.object, t.reference).value_or(t.relation) : t.relation;
+      }
       if ((t.action == "pick" || t.action == "move") && !plan.arm.count(t.object)) plan.arm[t.object] = t.arm;
     }
     ReadFeedback(lex_, view_.feedback, view_.objects, last_object, plan, ctx_.now);
+  }
+
+  // The side of `reference` that `object` stands on in the environment (left_of, right_of,
+  // in_front_of or behind, by the larger horizontal offset), or nullopt when either is unknown or
+  // the object sits on the reference.
+  std::optional<std::string> SideNow(const std::string& object, const std::string& reference) const {
+    const auto o = position_.find(object), r = position_.find(reference);
+    if (o == position_.end() || r == position_.end()) return std::nullopt;
+    const double dx = o->second.x - r->second.x, dy = o->second.y - r->second.y;
+    if (std::hypot(dx, dy) < 0.02) return std::nullopt;
+    if (std::abs(dy) >= std::abs(dx)) return std::string(dy > 0 ? "left_of" : "right_of");
+    return std::string(dx > 0 ? "in_front_of" : "behind");
   }
 
   // The steps of the instruction: parsed, else adapted from the most similar example, else a
@@ -279,7 +297,9 @@ class Planner {
     if (force_handover || ctx_.now.force_handover.count(u.object)) {
       std::string giver = asked && can_pick(*asked) ? *asked : (can_pick("right") && !can_place("right") ? "right"
                                                                 : can_pick("left") && !can_place("left") ? "left"
-                                                                : can_pick("right") ? "right" : "left");
+                                                                : can_pick("right") ? "right"
+                                                                : can_pick("left") ? "left"
+                                                                : FromShoulder(start, "right") <= FromShoulder(start, "left") ? "right" : "left");
       u.pick_arm = giver;
       u.place_arm = Other(giver);
       u.handover = true;
@@ -530,6 +550,16 @@ class Planner {
         done[i] = AlreadyThere(u.relation, o->second, r->second, Offset(u.group));
       }
     }
+    // After an execution, the correction says what is wrong: moves of objects it is not about
+    // stand as they were executed ("you put the blue cube next to the red cube" redoes the blue
+    // cube's move only), as long as something remains.
+    if (!view_.approved_tasks.empty() && !view_.feedback.empty() && !ctx_.now.last_line_objects.empty()) {
+      std::vector<bool> focused = done;
+      for (std::size_t i = 0; i < units.size(); ++i) {
+        if (units[i].kind == StepKind::kMove && !ctx_.now.last_line_objects.count(units[i].object)) focused[i] = true;
+      }
+      if (!std::all_of(focused.begin(), focused.end(), [](bool d) { return d; })) done = focused;
+    }
     if (std::all_of(done.begin(), done.end(), [](bool d) { return d; })) done.assign(units.size(), false);
     for (std::size_t i = 0; i < units.size(); ++i) {
       current = i;
@@ -562,7 +592,10 @@ class Planner {
       const auto r = position_.find(u.reference);
       if (r == position_.end()) continue;
       Point target = TargetOf(u.relation, r->second, Offset(u.group));
-      if (auto it = ctx_.now.target_shift.find(u.object); it != ctx_.now.target_shift.end()) {
+      // A small miss the operator reports is a bias to compensate; a large one (the object put in
+      // the wrong place altogether) is not: the target from the environment stands.
+      if (auto it = ctx_.now.target_shift.find(u.object);
+          it != ctx_.now.target_shift.end() && std::hypot(it->second.x, it->second.y) <= kMaxCompensation) {
         target.x += it->second.x;
         target.y += it->second.y;
       }
@@ -586,6 +619,22 @@ class Planner {
       ready("right", 0);
     }
     return out;
+  }
+
+  // The poses are written from the environment given: a move whose arms cannot reach where the
+  // environment has its object, or its target, now (the task list was planned for other
+  // positions) gets the arms that do, as a model reading the environment would choose.
+  void FitArmsToEnvironment(std::vector<Unit>& units) const {
+    for (Unit& u : units) {
+      if (u.kind != StepKind::kMove) continue;
+      const auto o = position_.find(u.object), r = position_.find(u.reference);
+      if (o == position_.end() || r == position_.end()) continue;
+      const Point target = TargetOf(u.relation, r->second, Offset(u.group));
+      if (Reaches(u.pick_arm, u.object, o->second) && Reaches(u.place_arm, u.reference, target)) continue;
+      const bool forced = ctx_.now.force_handover.count(u.object) > 0;
+      u.pick_arm.clear();
+      ChooseArms(u, o->second, target, forced);
+    }
   }
 
   // Re-plans the arms of unit `u` by reach from the prompt's positions; `round` > 1 swaps them.
@@ -629,6 +678,7 @@ class Planner {
   // Writes the poses, then replays each fix round: the problems name pose indices of the
   // previous answer, which map back to the units that produced them.
   std::string FixLoop(std::vector<Unit> units) {
+    FitArmsToEnvironment(units);
     double z_floor = -1.0;
     std::map<std::size_t, int> replans;
     PoseOut out = Poses(units, z_floor);

@@ -6,4 +6,4 @@ kecra_add_test(table1_physics_test SOURCES table1_physics_test.cpp
 target_include_directories(table1_physics_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/motion)
 
 # The planner's reading of the scripted operator's phrase book (reported, with a floor).
-kecra_add_test(operator_words_test SOURCES operator_words_test.cpp LIBS kecra_operators kecra_planner LABELS planner)
+kecra_add_test(operator_words_test SOURCES operator_words_test.cpp LIBS kecra_operators kecra_planner kecra_dialogue LABELS planner)

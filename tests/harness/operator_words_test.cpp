@@ -21,19 +21,9 @@ using operators::FillTemplate;
 using operators::Phrasebook;
 using scenario::PredicateKind;
 
-const planner::Lexicon& Lex() {
-  static const planner::Lexicon lexicon = planner::LoadLexicon(planner::DefaultLexiconPath());
-  return lexicon;
-}
+using planner::testing::Lex;
 
-std::vector<planner::EnvObject> Objects() {
-  std::vector<planner::EnvObject> out;
-  std::istringstream in(planner::testing::Environment(planner::testing::DefaultLayout()));
-  for (std::string line; std::getline(in, line);) {
-    if (auto o = planner::ParseEnvironmentLine(line)) out.push_back(*o);
-  }
-  return out;
-}
+std::vector<planner::EnvObject> Objects() { return planner::testing::EnvObjects(); }
 
 TEST(OperatorWordsTest, ThePlannerReadsTheOperatorsCorrections) {
   const Phrasebook& book = Phrasebook::Default();
@@ -125,6 +115,89 @@ TEST(OperatorWordsTest, ThePlannerReadsTheOperatorsCorrections) {
   const double rate = static_cast<double>(right) / total;
   std::cout << "  overall " << std::fixed << std::setprecision(1) << 100.0 * rate << " %\n";
   EXPECT_GE(rate, 0.80);
+}
+
+}  // namespace
+}  // namespace kecra
+
+#include "kecra/operators/scripted_operator.hpp"
+#include "kecra/scenario/table1.hpp"
+
+namespace kecra {
+namespace {
+
+// Every hidden preference of the Table 1 families can be stated in a correction the planner
+// understands: the scripted operator's own preference correction (for a plan that read the
+// ambiguous word another way), over a few seeds, is read as the preferred relation.
+TEST(OperatorWordsTest, EveryHiddenPreferenceCanBeSaidInWordsThePlannerReads) {
+  const auto scene = sim::SceneModel::LoadDefault();
+  int families = 0, expressible = 0;
+  // One-move families: every (word, meaning) pair of the suite occurs in them; a long-horizon plan
+  // with one wrong word would be corrected for its other steps first.
+  for (const scenario::Category category : {scenario::Category::kSingleArm, scenario::Category::kCrossArm}) {
+    for (const scenario::Scenario& s : scenario::LoadCategory(scenario::CategoryDir(category), *scene)) {
+      for (const char* word : {"beside", "next to", "in front of", "behind"}) {
+        std::size_t variant = 0;
+        while (variant < s.instructions.size() && s.instructions[variant].find(word) == std::string::npos) ++variant;
+        if (variant == s.instructions.size()) continue;
+        const auto meaning = s.preferences.Meaning(word);
+        const std::vector<scenario::Predicate> relations = scenario::RequiredRelations(s);
+        const auto wanted = std::find_if(relations.begin(), relations.end(), [&](const scenario::Predicate& p) { return p.kind == *meaning; });
+        if (wanted == relations.end()) continue;
+        ++families;
+        const std::string object = scene->objects()[*scene->FindObject(wanted->objects[0])].display_name;
+        const std::string reference = scene->objects()[*scene->FindObject(wanted->reference)].display_name;
+        // A plan that reads the word the opposite way (or on top, for a reading with no opposite).
+        const scenario::PredicateKind wrong_kind = scenario::Opposite(*meaning) != *meaning ? scenario::Opposite(*meaning)
+                                                                                          : scenario::PredicateKind::kOnTop;
+        // With the arms the default layout needs: the arm that reaches the object picks it, and
+        // hands it over when the reference is on the other side.
+        const auto side_of = [&](const std::string& body) {
+          for (const scenario::Placement& p : scenario::DefaultLayout(s, *scene)) {
+            if (p.object == body) return scenario::ReachingArm(p.position.x(), p.position.y()).value_or(vocab::Arm::kRight);
+          }
+          return vocab::Arm::kRight;
+        };
+        const vocab::Arm picker = side_of(wanted->objects[0]), placer = side_of(wanted->reference);
+        std::vector<vocab::SubTask> tasks;
+        vocab::SubTask task;
+        task.object = object;
+        task.action = vocab::Action::kPick;
+        task.arm = picker;
+        tasks.push_back(task);
+        if (placer != picker) {
+          task.action = vocab::Action::kHandover;
+          tasks.push_back(task);
+        }
+        task.action = vocab::Action::kPlace;
+        task.arm = placer;
+        task.relation = scenario::RelationOf(wrong_kind);
+        task.reference = reference;
+        tasks.push_back(task);
+        bool read = false;
+        for (std::uint64_t seed = 0; seed < 4 && !read; ++seed) {
+          operators::ScriptedOperator op(*scene, s, seed);
+          dialogue::TaskReview review;
+          review.instruction = s.instructions[variant];
+          review.tasks = tasks;
+          const dialogue::OperatorAnswer answer = op.ReviewTasks(review);
+          if (answer.approved) continue;
+          planner::PlanContext plan;
+          plan.relation[object] = scenario::PredicateKindName(wrong_kind);
+          planner::FeedbackKnowledge kb;
+          planner::ReadFeedback(Lex(), {answer.correction}, Objects(), object, plan, kb);
+          const std::string preferred = scenario::PredicateKindName(*meaning);
+          read = (kb.relation_for.count(object) && kb.relation_for.at(object) == preferred) ||
+                 std::any_of(kb.preference.begin(), kb.preference.end(), [&](const auto& p) { return p.second == preferred; });
+          if (!read) std::cout << "  " << s.name << " (" << word << " = " << preferred << "): unread \"" << answer.correction << "\"\n";
+        }
+        expressible += read;
+        EXPECT_TRUE(read) << s.name << ": the preference for '" << word << "' is never read from the operator's words";
+      }
+    }
+  }
+  std::cout << expressible << " of " << families << " hidden preferences read from the operator's correction\n";
+  EXPECT_GT(families, 10);
 }
 
 }  // namespace

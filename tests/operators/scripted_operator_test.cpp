@@ -252,6 +252,22 @@ TEST(ScriptedOperatorTest, ReviewPosesApprovesAHeldGoalAndMeasuresAMiss) {
   std::cout << "dropped: " << dropped.correction << "\n";
 }
 
+TEST(ScriptedOperatorTest, ADroppedCubeOfAnEarlierStepIsAskedForAgainEvenWhenTheEndLooksRight) {
+  const auto& s = Family(scenario::Category::kLongHorizon, "purple_on_red_then_in_front_of_blue");
+  World w(s);
+  // The end state of the family: the purple cube 9 cm in front of the blue cube, on the table.
+  w.Put("purple_cube", w.At("blue_cube") + Vec3(0.09, 0, 0));
+  ScriptedOperator op(Scene(), s, 4);
+  dialogue::PoseReview review;
+  review.world = &w.state;
+  EXPECT_TRUE(op.ReviewPoses(review).approved);  // no drop seen: the end state is what counts
+  review.execution.dropped_objects = {*Scene().FindObject("purple_cube")};
+  const auto again = op.ReviewPoses(review);
+  ASSERT_FALSE(again.approved);
+  EXPECT_EQ(op.last_pose_problems().front().kind, PoseProblemKind::kStepUndone);
+  EXPECT_TRUE(Has(again.correction, "purple cube") && Has(again.correction, "red cube")) << again.correction;
+}
+
 TEST(ScriptedOperatorTest, ReviewPosesSaysWrongSideAndDistanceForBeside) {
   const auto& s = Family(scenario::Category::kSingleArm, "red_beside_blue");  // beside = left_of, 9 cm
   World w(s);

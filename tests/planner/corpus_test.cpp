@@ -20,22 +20,14 @@
 namespace kecra::planner {
 namespace {
 
-const Lexicon& Lex() {
-  static const Lexicon lexicon = LoadLexicon(DefaultLexiconPath());
-  return lexicon;
-}
+using testing::Lex;
 
 // The four cubes and the two distractors, in the environment format perception writes.
 std::vector<EnvObject> Objects() {
   std::vector<testing::Placed> layout = testing::DefaultLayout();
   layout.push_back({"beer can", 0.85, 0.0});
   layout.push_back({"gear", 0.85, 0.15});
-  std::vector<EnvObject> out;
-  std::istringstream in(testing::Environment(layout));
-  for (std::string line; std::getline(in, line);) {
-    if (auto o = ParseEnvironmentLine(line)) out.push_back(*o);
-  }
-  return out;
+  return testing::EnvObjects(layout);
 }
 
 YAML::Node Corpus(const char* name) { return YAML::LoadFile(std::string(KECRA_PLANNER_TEST_DATA) + "/" + name); }

@@ -9,19 +9,9 @@
 namespace kecra::planner {
 namespace {
 
-const Lexicon& Lex() {
-  static const Lexicon lexicon = LoadLexicon(DefaultLexiconPath());
-  return lexicon;
-}
+using testing::Lex;
 
-std::vector<EnvObject> Objects() {
-  std::vector<EnvObject> out;
-  std::istringstream in(testing::Environment(testing::DefaultLayout()));
-  for (std::string line; std::getline(in, line);) {
-    if (auto o = ParseEnvironmentLine(line)) out.push_back(*o);
-  }
-  return out;
-}
+std::vector<EnvObject> Objects() { return testing::EnvObjects(); }
 
 TEST(PlannerLanguageTest, ReadsPerceptionEnvironmentLines) {
   const auto o = ParseEnvironmentLine(

@@ -13,6 +13,8 @@
 
 #include "kecra/core/paths.hpp"
 #include "kecra/llm/chat_model.hpp"
+#include "kecra/planner/lexicon.hpp"
+#include "kecra/planner/prompt.hpp"
 #include "kecra/planner/reference_planner.hpp"
 
 namespace kecra::planner::testing {
@@ -41,6 +43,22 @@ inline std::string Environment(const std::vector<Placed>& objects) {
                   "the left arm's base frame and at (%.3f, %.3f, %.3f) m in the right arm's base frame.\n",
                   o.name.c_str(), o.x, o.y - 0.5, o.z, o.x, o.y + 0.5, o.z);
     out += line;
+  }
+  return out;
+}
+
+// The planner's lexicon, loaded once.
+inline const Lexicon& Lex() {
+  static const Lexicon lexicon = LoadLexicon(DefaultLexiconPath());
+  return lexicon;
+}
+
+// The objects of a layout as the planner reads them from the environment description.
+inline std::vector<EnvObject> EnvObjects(const std::vector<Placed>& layout = DefaultLayout()) {
+  std::vector<EnvObject> out;
+  std::istringstream in(Environment(layout));
+  for (std::string line; std::getline(in, line);) {
+    if (auto o = ParseEnvironmentLine(line)) out.push_back(*o);
   }
   return out;
 }

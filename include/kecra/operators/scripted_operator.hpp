@@ -64,14 +64,18 @@ struct TaskProblem {
 };
 
 // What is wrong with the executed result (closed set).
-enum class PoseProblemKind { kNoWorld, kDropped, kOffTable, kMissedOnTop, kWrongSide, kTooClose, kTooFar, kOffLine, kTipped, kNotOnTable, kMissedPoint };
+enum class PoseProblemKind {
+  kNoWorld, kDropped, kOffTable, kMissedOnTop, kWrongSide, kTooClose, kTooFar, kOffLine, kTipped, kNotOnTable, kMissedPoint,
+  kStepUndone,  // the end looks right, but an earlier step's cube dropped on the way and that step never held
+};
 inline constexpr EnumName<PoseProblemKind> kPoseProblemKindNames[] = {
     {PoseProblemKind::kNoWorld, "no world"},       {PoseProblemKind::kDropped, "dropped"},
     {PoseProblemKind::kOffTable, "off table"},     {PoseProblemKind::kMissedOnTop, "missed on top"},
     {PoseProblemKind::kWrongSide, "wrong side"},   {PoseProblemKind::kTooClose, "too close"},
     {PoseProblemKind::kTooFar, "too far"},         {PoseProblemKind::kOffLine, "off line"},
     {PoseProblemKind::kTipped, "tipped"},          {PoseProblemKind::kNotOnTable, "not on table"},
-    {PoseProblemKind::kMissedPoint, "missed point"}};
+    {PoseProblemKind::kMissedPoint, "missed point"},
+    {PoseProblemKind::kStepUndone, "step undone"}};
 static_assert(IsCompleteTable(kPoseProblemKindNames));
 // "dropped", "missed on top", ... for records.
 const char* PoseProblemKindName(PoseProblemKind kind);

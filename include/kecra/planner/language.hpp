@@ -64,6 +64,7 @@ struct FeedbackKnowledge {
   std::set<std::string> dropped;                   // objects said to have dropped
   std::map<std::string, std::string> object_for;   // object moved by mistake -> the object meant
   std::vector<MissingStep> missing_steps;           // moves the operator says are still to do
+  std::set<std::string> last_line_objects;          // the objects the latest feedback line is about
 };
 
 // What the plan being corrected does with each object (from the approved task list, or the
