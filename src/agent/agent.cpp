@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "kecra/core/error.hpp"
+#include "kecra/core/log.hpp"
 #include "kecra/core/text.hpp"
 #include "kecra/llm/llm_error.hpp"
 #include "kecra/perception/description.hpp"
@@ -132,13 +133,13 @@ class KecraAgent::Nodes {
     return NodeResult::End();
   }
 
-  // Asks the retrieval hook (when there is one) and records what it gave; returns the examples.
+  // Asks long-term memory (when there is one) and records what it gave; returns the examples.
   template <typename Ask>
   std::string Retrieve(AgentState& state, RetrievalPoint point, const std::string& query, Ask ask) {
-    if (!parts_.retrieval) return "";
-    std::string examples = ask(*parts_.retrieval);
-    state.retrievals.push_back({point, query, examples});
-    return examples;
+    if (!parts_.memory) return "";
+    Retrieved found = ask(*parts_.memory);
+    state.retrievals.push_back({point, query, found.examples, std::move(found.hits)});
+    return found.examples;
   }
 
   // Parses and validates a pose answer; returns the problems (empty: valid) and stores the poses.
@@ -169,7 +170,7 @@ class KecraAgent::Nodes {
   NodeResult PlanTasks(AgentState& state, const json*) {
     if (state.task_examples.empty() && state.task_round == 0) {
       const std::string examples = Retrieve(state, RetrievalPoint::kPlanTasks, state.instruction,
-                                            [&](Retrieval& r) { return r.PlanExamples(state.instruction, state.environment); });
+                                            [&](LongTermMemory& r) { return r.PlanExamples(state.instruction, state.environment); });
       if (!examples.empty()) state.task_examples.push_back(examples);
     }
     std::vector<llm::ChatMessage> messages = PlanMessages(state);
@@ -198,6 +199,7 @@ class KecraAgent::Nodes {
     }
     state.task_reask.reset();
     state.tasks = parse.tasks;
+    state.task_lists.push_back(parse.tasks);
     ++state.steps;
     Visit(state, kPlanTasks, std::to_string(parse.tasks.size()) + " tasks");
     return NodeResult::Goto(kConfirmTasks);
@@ -229,7 +231,7 @@ class KecraAgent::Nodes {
     state.task_feedback.push_back(answer->correction);
     ++state.task_round;
     state.task_reasks = 0;
-    const std::string examples = Retrieve(state, RetrievalPoint::kConfirmTasks, answer->correction, [&](Retrieval& r) {
+    const std::string examples = Retrieve(state, RetrievalPoint::kConfirmTasks, answer->correction, [&](LongTermMemory& r) {
       return r.TaskCorrectionExamples(state.instruction, answer->correction);
     });
     if (!examples.empty()) state.task_examples.push_back(examples);
@@ -289,6 +291,7 @@ class KecraAgent::Nodes {
     }
     ++state.fixes;
     ++state.fixes_this_round;
+    state.pose_fix_events.push_back({state.pose_round, Texts(state.pose_issues)});
     messages.push_back({llm::Role::kAssistant, answer});
     state.pose_conversation = messages;
     return RouteAfterPoses(state, kPoseFix, answer);
@@ -321,11 +324,12 @@ class KecraAgent::Nodes {
     if (state.steps + 2 > config_.step_cap) return Finish(state, EpisodeStatus::kStepCap, "step cap reached at Confirm Poses");
     state.pose_feedback.push_back(answer->correction);
     ++state.pose_round;
-    const std::string examples = Retrieve(state, RetrievalPoint::kConfirmPoses, answer->correction, [&](Retrieval& r) {
+    const std::string examples = Retrieve(state, RetrievalPoint::kConfirmPoses, answer->correction, [&](LongTermMemory& r) {
       return r.PoseCorrectionExamples(state.instruction, answer->correction);
     });
     if (!examples.empty()) state.pose_examples.push_back(examples);
     state.environment = Perceive();  // the world changed: plan from what the camera sees now
+    state.environments.push_back(state.environment);
     return NodeResult::Goto(kGeneratePoses);
   }
 
@@ -364,7 +368,7 @@ KecraAgent::KecraAgent(AgentParts parts, AgentConfig config, PromptLibrary promp
     throw InputError("the agent needs a scene, a world, a chat model, a checkpoint store and (unless oracle "
                      "perception) a renderer and a perceiver");
   }
-  if (config_.mode != AgentMode::kKecra) parts_.retrieval = nullptr;
+  if (config_.mode != AgentMode::kKecra) parts_.memory = nullptr;
   if (config_.queries.empty()) {
     for (const auto& object : parts_.scene->objects()) config_.queries.push_back(object.display_name);
   }
@@ -414,17 +418,28 @@ graph::RunOutcome KecraAgent::Start(const std::string& thread_id, const std::str
   state.mode = config_.mode;
   state.instruction = instruction;
   state.environment = perception::DescribeEnvironment(*parts_.scene, seen);
-  return runner_->Start(thread_id, state);
+  state.environments.push_back(state.environment);
+  return Settle(runner_->Start(thread_id, state));
 }
 
 graph::RunOutcome KecraAgent::Answer(const std::string& thread_id, const OperatorAnswer& answer) {
-  return runner_->Resume(thread_id, AnswerJson(answer));
+  return Settle(runner_->Resume(thread_id, AnswerJson(answer)));
 }
 
 graph::RunOutcome KecraAgent::Rewind(std::int64_t checkpoint_id, const std::optional<OperatorAnswer>& answer) {
-  if (!answer) return runner_->ResumeFrom(checkpoint_id, nullptr);
+  if (!answer) return Settle(runner_->ResumeFrom(checkpoint_id, nullptr));
   const json value = AnswerJson(*answer);
-  return runner_->ResumeFrom(checkpoint_id, &value);
+  return Settle(runner_->ResumeFrom(checkpoint_id, &value));
+}
+
+graph::RunOutcome KecraAgent::Settle(graph::RunOutcome outcome) {
+  if (!parts_.memory || outcome.status == graph::RunStatus::kInterrupted) return outcome;
+  try {
+    parts_.memory->Remember(outcome.thread_id, outcome.state.get<AgentState>());
+  } catch (const Error& e) {  // the episode stands (it is checkpointed); only its memory is lost
+    Log().error("long-term memory could not store the episode of thread '{}': {}", outcome.thread_id, e.what());
+  }
+  return outcome;
 }
 
 OperatorAnswer KecraAgent::Ask(const graph::RunOutcome& outcome, dialogue::Operator& op) {
@@ -535,7 +550,7 @@ EpisodeResult KecraAgent::RewindTo(std::int64_t checkpoint_id, dialogue::Operato
 }
 
 EpisodeResult KecraAgent::ResumeThread(const std::string& thread_id, dialogue::Operator& op) {
-  return Drive(runner_->Continue(thread_id), op);
+  return Drive(Settle(runner_->Continue(thread_id)), op);
 }
 
 }  // namespace kecra::agent

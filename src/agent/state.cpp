@@ -21,6 +21,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(NodeVisit, node, steps, outcome)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(LlmCall, node, messages, answer, finish_reason, prompt_tokens, completion_tokens, latency_s,
                                    from_cache)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(AnswerRecord, node, approved, correction, ignored)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RetrievalHit, key, text, similarity)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(PoseFixEvent, pose_round, problems)
 
 void to_json(json& j, const ExecutionRecord& e) { j = {{"poses", e.poses}, {"report", e.report}}; }
 void from_json(const json& j, ExecutionRecord& e) {
@@ -29,12 +31,13 @@ void from_json(const json& j, ExecutionRecord& e) {
 }
 
 void to_json(json& j, const RetrievalRecord& r) {
-  j = {{"point", NameOf(kRetrievalPointNames, r.point)}, {"query", r.query}, {"examples", r.examples}};
+  j = {{"point", NameOf(kRetrievalPointNames, r.point)}, {"query", r.query}, {"examples", r.examples}, {"hits", r.hits}};
 }
 void from_json(const json& j, RetrievalRecord& r) {
   r.point = EnumFrom(j, "point", kRetrievalPointNames);
   r.query = j.at("query").get<std::string>();
   r.examples = j.at("examples").get<std::string>();
+  r.hits = j.at("hits").get<std::vector<RetrievalHit>>();
 }
 
 void to_json(json& j, const AgentState& s) {
@@ -42,7 +45,9 @@ void to_json(json& j, const AgentState& s) {
        {"mode", AgentModeName(s.mode)},
        {"instruction", s.instruction},
        {"environment", s.environment},
+       {"environments", s.environments},
        {"tasks", s.tasks},
+       {"task_lists", s.task_lists},
        {"poses", s.poses},
        {"task_feedback", s.task_feedback},
        {"pose_feedback", s.pose_feedback},
@@ -62,7 +67,8 @@ void to_json(json& j, const AgentState& s) {
        {"llm_calls", s.llm_calls},
        {"answers", s.answers},
        {"validation_errors", s.validation_errors},
-       {"retrievals", s.retrievals}};
+       {"retrievals", s.retrievals},
+       {"pose_fix_events", s.pose_fix_events}};
   j["task_reask"] = s.task_reask ? json{{"answer", s.task_reask->answer}, {"errors", s.task_reask->errors}} : json(nullptr);
   j["status"] = s.status ? json(EpisodeStatusName(*s.status)) : json(nullptr);
 }
@@ -77,7 +83,9 @@ void from_json(const json& j, AgentState& s) {
     s.mode = EnumFrom(j, "mode", kAgentModeNames);
     s.instruction = j.at("instruction").get<std::string>();
     s.environment = j.at("environment").get<std::string>();
+    s.environments = j.at("environments").get<std::vector<std::string>>();
     s.tasks = j.at("tasks").get<std::vector<vocab::SubTask>>();
+    s.task_lists = j.at("task_lists").get<std::vector<std::vector<vocab::SubTask>>>();
     s.poses = j.at("poses").get<std::vector<vocab::Pose>>();
     s.task_feedback = j.at("task_feedback").get<std::vector<std::string>>();
     s.pose_feedback = j.at("pose_feedback").get<std::vector<std::string>>();
@@ -105,6 +113,7 @@ void from_json(const json& j, AgentState& s) {
     s.answers = j.at("answers").get<std::vector<AnswerRecord>>();
     s.validation_errors = j.at("validation_errors").get<std::vector<std::string>>();
     s.retrievals = j.at("retrievals").get<std::vector<RetrievalRecord>>();
+    s.pose_fix_events = j.at("pose_fix_events").get<std::vector<PoseFixEvent>>();
   } catch (const json::exception& e) {
     throw Error(std::string("the agent state cannot be read: ") + e.what());
   }

@@ -9,4 +9,4 @@ add_library(kecra_llm STATIC
   response_cache.cpp)
 target_link_libraries(kecra_llm
   PUBLIC kecra_core nlohmann_json::nlohmann_json
-  PRIVATE kecra_options CURL::libcurl SQLite::SQLite3 Threads::Threads)
+  PRIVATE kecra_options CURL::libcurl Threads::Threads)

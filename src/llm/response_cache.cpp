@@ -1,62 +1,38 @@
 #include "kecra/llm/response_cache.hpp"
 
-#include <sqlite3.h>
-
 #include <chrono>
 
 #include "kecra/core/enum_names.hpp"
 #include "kecra/core/error.hpp"
+#include "kecra/core/sqlite.hpp"
 #include "kecra/llm/llm_error.hpp"
 #include "kecra/llm/request_json.hpp"
 
 namespace kecra::llm {
 namespace {
 
-constexpr int kTableVersion = 1;  // layout of the llm_cache tables
-constexpr int kBusyTimeoutMs = 30000;
-
-// A prepared statement that finalises itself.
-class Statement {
- public:
-  Statement(sqlite3* db, const char* sql, const std::filesystem::path& path) : db_(db) {
-    if (sqlite3_prepare_v2(db, sql, -1, &statement_, nullptr) != SQLITE_OK) {
-      throw CacheError("LLM cache " + path.string() + ": cannot prepare '" + sql +
-                       "': " + sqlite3_errmsg(db));
-    }
-  }
-  ~Statement() { sqlite3_finalize(statement_); }
-  Statement(const Statement&) = delete;
-  Statement& operator=(const Statement&) = delete;
-
-  void Bind(int index, const std::string& text) {
-    sqlite3_bind_text(statement_, index, text.data(), static_cast<int>(text.size()), SQLITE_TRANSIENT);
-  }
-  // sqlite3_step; true while a row is available.
-  bool Step(const std::filesystem::path& path) {
-    const int rc = sqlite3_step(statement_);
-    if (rc == SQLITE_ROW) return true;
-    if (rc == SQLITE_DONE) return false;
-    throw CacheError("LLM cache " + path.string() + ": " + sqlite3_errmsg(db_));
-  }
-  std::string Text(int column) const {
-    const unsigned char* text = sqlite3_column_text(statement_, column);
-    return text != nullptr ? std::string(reinterpret_cast<const char*>(text),
-                                         static_cast<std::size_t>(sqlite3_column_bytes(statement_, column)))
-                           : std::string();
-  }
-  std::int64_t Int(int column) const { return sqlite3_column_int64(statement_, column); }
-
- private:
-  sqlite3* db_;
-  sqlite3_stmt* statement_ = nullptr;
+// The history of the schema; llm_cache_meta records the newest step a file has had.
+const std::vector<sqlite::Migration> kMigrations = {
+    {1,
+     "CREATE TABLE IF NOT EXISTS llm_cache("
+     "  key TEXT PRIMARY KEY,"
+     "  endpoint TEXT NOT NULL,"
+     "  model TEXT NOT NULL,"
+     "  request TEXT NOT NULL,"
+     "  response TEXT NOT NULL,"
+     "  created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ','now')));"},
 };
 
-void Execute(sqlite3* db, const char* sql, const std::filesystem::path& path) {
-  char* message = nullptr;
-  if (sqlite3_exec(db, sql, nullptr, nullptr, &message) != SQLITE_OK) {
-    std::string text = message != nullptr ? message : sqlite3_errmsg(db);
-    sqlite3_free(message);
-    throw CacheError("LLM cache " + path.string() + ": '" + sql + "' failed: " + text);
+// Runs `work` and rethrows the StorageError of the SQLite helper as the CacheError this API
+// promises (same message); every other exception passes through unchanged.
+template <typename Work>
+auto AsCacheError(Work&& work) -> decltype(work()) {
+  try {
+    return work();
+  } catch (const CacheError&) {
+    throw;
+  } catch (const StorageError& error) {
+    throw CacheError(error.what());
   }
 }
 
@@ -101,112 +77,86 @@ CacheMode ParseCacheMode(std::string_view text) {
 }
 
 std::unique_ptr<ResponseCache> ResponseCache::Open(const std::filesystem::path& path) {
-  sqlite3* db = nullptr;
-  const int rc = sqlite3_open_v2(path.string().c_str(), &db,
-                                 SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
-                                 nullptr);
-  if (rc != SQLITE_OK) {
-    std::string message = db != nullptr ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
-    sqlite3_close(db);
-    throw CacheError("cannot open the LLM cache " + path.string() + ": " + message);
-  }
-  std::unique_ptr<ResponseCache> cache(new ResponseCache(path, db));
-  sqlite3_busy_timeout(db, kBusyTimeoutMs);
-  Execute(db, "PRAGMA journal_mode=WAL", path);
-  Execute(db, "PRAGMA synchronous=NORMAL", path);
-  Execute(db,
-          "CREATE TABLE IF NOT EXISTS llm_cache_meta(name TEXT PRIMARY KEY, value TEXT NOT NULL);"
-          "CREATE TABLE IF NOT EXISTS llm_cache("
-          "  key TEXT PRIMARY KEY,"
-          "  endpoint TEXT NOT NULL,"
-          "  model TEXT NOT NULL,"
-          "  request TEXT NOT NULL,"
-          "  response TEXT NOT NULL,"
-          "  created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ','now')));",
-          path);
-  {
-    Statement insert(db, "INSERT OR IGNORE INTO llm_cache_meta(name, value) VALUES('schema_version', ?)",
-                     path);
-    insert.Bind(1, std::to_string(kTableVersion));
-    insert.Step(path);
-  }
-  Statement select(db, "SELECT value FROM llm_cache_meta WHERE name = 'schema_version'", path);
-  if (!select.Step(path) || select.Text(0) != std::to_string(kTableVersion)) {
-    throw CacheError("LLM cache " + path.string() + " has schema version '" + select.Text(0) +
-                     "', this build reads version " + std::to_string(kTableVersion) +
-                     "; use another file");
-  }
-  return cache;
+  return AsCacheError([&path] {
+    auto db = std::make_unique<sqlite::Database>(path, "LLM cache");
+    db->Exec("PRAGMA synchronous=NORMAL");
+    db->Migrate("llm_cache_meta", kMigrations);
+    return std::unique_ptr<ResponseCache>(new ResponseCache(path, std::move(db)));
+  });
 }
 
-ResponseCache::ResponseCache(std::filesystem::path path, sqlite3* db)
-    : path_(std::move(path)), db_(db) {}
+ResponseCache::ResponseCache(std::filesystem::path path, std::unique_ptr<sqlite::Database> db)
+    : path_(std::move(path)), db_(std::move(db)) {}
 
-ResponseCache::~ResponseCache() { sqlite3_close(db_); }
+ResponseCache::~ResponseCache() = default;
 
 std::optional<std::string> ResponseCache::Lookup(const std::string& key) {
   std::lock_guard<std::mutex> lock(mutex_);
-  Statement select(db_, "SELECT response FROM llm_cache WHERE key = ?", path_);
-  select.Bind(1, key);
-  if (select.Step(path_)) {
-    ++counters_.hits;
-    return select.Text(0);
-  }
-  ++counters_.misses;
-  return std::nullopt;
+  return AsCacheError([&]() -> std::optional<std::string> {
+    sqlite::Statement select(*db_, "SELECT response FROM llm_cache WHERE key = ?");
+    select.Bind(1, key);
+    if (select.Step()) {
+      ++counters_.hits;
+      return select.Text(0);
+    }
+    ++counters_.misses;
+    return std::nullopt;
+  });
 }
 
 void ResponseCache::Store(const CacheEntry& entry) {
   std::lock_guard<std::mutex> lock(mutex_);
-  Statement insert(db_,
-                   "INSERT OR IGNORE INTO llm_cache(key, endpoint, model, request, response) "
-                   "VALUES(?, ?, ?, ?, ?)",
-                   path_);
-  insert.Bind(1, entry.key);
-  insert.Bind(2, entry.endpoint);
-  insert.Bind(3, entry.model);
-  insert.Bind(4, entry.request);
-  insert.Bind(5, entry.response);
-  insert.Step(path_);
+  AsCacheError([&] {
+    sqlite::Statement insert(*db_,
+                             "INSERT OR IGNORE INTO llm_cache(key, endpoint, model, request, response) "
+                             "VALUES(?, ?, ?, ?, ?)");
+    insert.Bind(1, entry.key).Bind(2, entry.endpoint).Bind(3, entry.model);
+    insert.Bind(4, entry.request).Bind(5, entry.response);
+    insert.Step();
+  });
   ++counters_.writes;
 }
 
 CacheStats ResponseCache::Stats() {
   std::lock_guard<std::mutex> lock(mutex_);
   CacheStats stats = counters_;
-  Statement select(db_,
-                   "SELECT count(*), coalesce(sum(endpoint = 'chat/completions'), 0),"
-                   " coalesce(sum(endpoint = 'embeddings'), 0),"
-                   " coalesce(sum(length(CAST(request AS BLOB)) + length(CAST(response AS BLOB))), 0)"
-                   " FROM llm_cache",
-                   path_);
-  if (select.Step(path_)) {
-    stats.entries = select.Int(0);
-    stats.chat_entries = select.Int(1);
-    stats.embedding_entries = select.Int(2);
-    stats.stored_bytes = select.Int(3);
-  }
+  AsCacheError([&] {
+    sqlite::Statement select(*db_,
+                             "SELECT count(*), coalesce(sum(endpoint = 'chat/completions'), 0),"
+                             " coalesce(sum(endpoint = 'embeddings'), 0),"
+                             " coalesce(sum(length(CAST(request AS BLOB)) + length(CAST(response AS BLOB))), 0)"
+                             " FROM llm_cache");
+    if (select.Step()) {
+      stats.entries = select.Int(0);
+      stats.chat_entries = select.Int(1);
+      stats.embedding_entries = select.Int(2);
+      stats.stored_bytes = select.Int(3);
+    }
+  });
   return stats;
 }
 
 void ResponseCache::ForEach(const std::function<void(const CacheEntry&)>& visit) {
   std::lock_guard<std::mutex> lock(mutex_);
-  Statement select(db_,
-                   "SELECT key, endpoint, model, request, response, created_at FROM llm_cache "
-                   "ORDER BY rowid",
-                   path_);
-  while (select.Step(path_)) {
-    CacheEntry entry{select.Text(0), select.Text(1), select.Text(2),
-                     select.Text(3), select.Text(4), select.Text(5)};
+  // Only the SQLite calls are translated: an exception from `visit` passes through unchanged.
+  auto select = AsCacheError([this] {
+    return std::make_unique<sqlite::Statement>(
+        *db_, "SELECT key, endpoint, model, request, response, created_at FROM llm_cache ORDER BY rowid");
+  });
+  while (AsCacheError([&select] { return select->Step(); })) {
+    const CacheEntry entry{select->Text(0), select->Text(1), select->Text(2),
+                           select->Text(3), select->Text(4), select->Text(5)};
     visit(entry);
   }
 }
 
 std::int64_t ResponseCache::Clear() {
   std::lock_guard<std::mutex> lock(mutex_);
-  Statement remove(db_, "DELETE FROM llm_cache", path_);
-  remove.Step(path_);
-  return sqlite3_changes64(db_);
+  return AsCacheError([this] {
+    sqlite::Statement remove(*db_, "DELETE FROM llm_cache");
+    remove.Step();
+    return db_->Changes();
+  });
 }
 
 CachingChatModel::CachingChatModel(std::unique_ptr<ChatModel> backend, ResponseCache* cache,

@@ -53,7 +53,11 @@ AgentState FilledState() {
   s.llm_calls = {{"plan_tasks", {{llm::Role::kUser, "u"}}, "{...}", "stop", 120, 30, 0.5, false}};
   s.answers = {{"confirm_tasks", false, "use the left arm", false}};
   s.validation_errors = {"pose 0 (right arm): ..."};
-  s.retrievals = {{RetrievalPoint::kConfirmPoses, "the red cube dropped", "past correction"}};
+  s.retrievals = {{RetrievalPoint::kConfirmPoses, "the red cube dropped", "past correction",
+                   {{"episode/0123456789abcdef/pose_feedback/0", "it slipped", 0.81}}}};
+  s.task_lists = {s.tasks, s.tasks};
+  s.environments = {"- The red cube was not found.", s.environment};
+  s.pose_fix_events = {{0, {"pose 1: below the lowest allowed height"}}};
   return s;
 }
 
@@ -68,6 +72,10 @@ TEST(AgentStateTest, TheCodecKeepsEveryField) {
   EXPECT_EQ(back.pose_issues.at(0).Text(), s.pose_issues.at(0).Text());
   EXPECT_EQ(back.status, EpisodeStatus::kApproved);
   EXPECT_EQ(back.retrievals.at(0).point, RetrievalPoint::kConfirmPoses);
+  EXPECT_DOUBLE_EQ(back.retrievals.at(0).hits.at(0).similarity, 0.81);
+  EXPECT_EQ(back.task_lists.size(), 2u);
+  EXPECT_EQ(back.environments.at(0), "- The red cube was not found.");
+  EXPECT_EQ(back.pose_fix_events.at(0).problems.at(0), "pose 1: below the lowest allowed height");
   const AgentState empty = nlohmann::json(AgentState{}).get<AgentState>();
   EXPECT_FALSE(empty.status);
   EXPECT_FALSE(empty.task_reask);

@@ -142,6 +142,19 @@ TEST(Checkpointer, AnUnopenablePathIsAClearError) {
                           "/nonexistent-folder/x/checkpoints.sqlite");
 }
 
+TEST(Checkpointer, AFileOfANewerSchemaIsRefusedAndKeepsItsRows) {
+  const auto path = FreshTempDir() / "checkpoints.sqlite";
+  {
+    Checkpointer store(path);
+    store.Append(Row("t1", std::nullopt, "plan", 0));
+  }
+  RawSql(path, "UPDATE graph_meta SET value = '2' WHERE name = 'schema_version'");
+  KECRA_EXPECT_THROW_WITH(Checkpointer{path}, StorageError, ("checkpoint store " + path.string()),
+                          "schema version 2", "newer");
+  RawSql(path, "UPDATE graph_meta SET value = '1' WHERE name = 'schema_version'");
+  EXPECT_EQ(Checkpointer(path).History("t1").size(), 1u);  // the refused open wrote nothing
+}
+
 TEST(Checkpointer, StatusNamesRoundTrip) {
   for (CheckpointStatus status : {CheckpointStatus::kPending, CheckpointStatus::kInterrupted,
                                   CheckpointStatus::kEnded, CheckpointStatus::kStepCap}) {

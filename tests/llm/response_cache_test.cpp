@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "kecra/core/error.hpp"
+#include "kecra/core/sqlite.hpp"
 #include "kecra/llm/llm_error.hpp"
 #include "kecra/llm/offline_embedder.hpp"
 #include "test_support.hpp"
@@ -185,6 +186,27 @@ TEST(ResponseCacheTest, AFileThatIsNotADatabaseIsACacheError) {
     std::fclose(file);
   }
   EXPECT_THROW(ResponseCache::Open(dir / "junk.sqlite"), CacheError);
+}
+
+TEST(ResponseCacheTest, AFileOfANewerSchemaIsACacheErrorThatSaysSo) {
+  const auto dir = testing::FreshTempDir();
+  const auto path = dir / "cache.sqlite";
+  ResponseCache::Open(path)->Store({"k", "chat/completions", "m", "{}", "first", ""});
+  EXPECT_EQ(ResponseCache::Open(path)->Lookup("k").value(), "first");  // a version-1 file reopens
+  {
+    sqlite::Database db(path, "test");
+    EXPECT_EQ(db.Meta("llm_cache_meta", "schema_version"), "1");
+    db.SetMeta("llm_cache_meta", "schema_version", "2");  // as a newer build would
+  }
+  try {
+    ResponseCache::Open(path);
+    FAIL() << "a newer schema must be refused";
+  } catch (const CacheError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("LLM cache " + path.string()), std::string::npos) << message;
+    EXPECT_NE(message.find("schema version 2"), std::string::npos) << message;
+    EXPECT_NE(message.find("newer"), std::string::npos) << message;
+  }
 }
 
 }  // namespace

@@ -24,17 +24,22 @@
 
 namespace kecra::agent {
 
-// Where retrieval plugs in (the knowledge graph fills it); each returns example text for the
-// prompt's "Retrieved examples" section, or an empty string.
-class Retrieval {
+// Long-term memory (paper §3.3), filled by the knowledge graph (memory/episode_memory.hpp). The
+// full mode asks it at the three retrieval points and hands it every episode that reaches End;
+// no-kg and prompt-only never see it. Each retrieval returns the prompt's examples text (empty:
+// nothing found) and the hits behind it, which the episode records.
+class LongTermMemory {
  public:
-  virtual ~Retrieval() = default;
+  virtual ~LongTermMemory() = default;
   // Plan Tasks: final task and pose lists of similar, mature past episodes.
-  virtual std::string PlanExamples(const std::string& instruction, const std::string& environment) = 0;
-  // Confirm Tasks: past task corrections similar to this one (before and after).
-  virtual std::string TaskCorrectionExamples(const std::string& instruction, const std::string& correction) = 0;
-  // Confirm Poses: past pose corrections similar to this one (before and after).
-  virtual std::string PoseCorrectionExamples(const std::string& instruction, const std::string& correction) = 0;
+  virtual Retrieved PlanExamples(const std::string& instruction, const std::string& environment) = 0;
+  // Confirm Tasks: past task corrections similar to `correction` (before → feedback → after).
+  virtual Retrieved TaskCorrectionExamples(const std::string& instruction, const std::string& correction) = 0;
+  // Confirm Poses: past pose-level corrections similar to `correction` (incorrect → feedback → corrected).
+  virtual Retrieved PoseCorrectionExamples(const std::string& instruction, const std::string& correction) = 0;
+  // An episode reached End on thread `thread_id`; `state` is its final state. Adding the same
+  // episode again changes nothing. Throws kecra::Error when it cannot be stored.
+  virtual void Remember(const std::string& thread_id, const AgentState& state) = 0;
 };
 
 struct AgentConfig {
@@ -60,7 +65,7 @@ struct AgentParts {
   const perception::Perceiver* perceiver = nullptr;
   llm::ChatModel* chat = nullptr;
   graph::Checkpointer* checkpoints = nullptr;
-  Retrieval* retrieval = nullptr;  // null: no retrieval (no-kg, prompt-only)
+  LongTermMemory* memory = nullptr;  // null: none; ignored unless the mode is kecra
   // The cell's scheduled disturbances: the executor (the arms' hardware) applies them during the
   // episode's first execution; the agent's nodes never read them.
   std::vector<motion::SlipEvent> slips;
@@ -110,6 +115,8 @@ class KecraAgent {
   // Asks the operator at every interrupt until the run ends; while `rewinding` (a checkpoint id,
   // 0 for none) is set, the answer resumes that checkpoint as a new branch.
   EpisodeResult Drive(graph::RunOutcome outcome, dialogue::Operator& op, std::int64_t rewinding = 0);
+  // Hands an ended outcome's episode to long-term memory (when there is one); returns `outcome`.
+  graph::RunOutcome Settle(graph::RunOutcome outcome);
   // The outcome stored at a checkpoint, with the world restored to it.
   graph::RunOutcome AsItWas(std::int64_t checkpoint_id);
 

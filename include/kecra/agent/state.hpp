@@ -21,7 +21,7 @@ namespace kecra::agent {
 
 // The version of the state's JSON layout; a checkpoint written with another one is refused with a
 // message (start a new thread) instead of being misread.
-inline constexpr int kAgentStateVersion = 2;
+inline constexpr int kAgentStateVersion = 3;
 
 // One visit of a node, for the episode record.
 struct NodeVisit {
@@ -63,11 +63,32 @@ inline constexpr EnumName<RetrievalPoint> kRetrievalPointNames[] = {{RetrievalPo
                                                                     {RetrievalPoint::kConfirmPoses, "confirm_poses"}};
 static_assert(IsCompleteTable(kRetrievalPointNames));
 
-// One retrieval: what was asked and the examples text it returned (empty: nothing found).
+// One thing long-term memory found: the knowledge-graph node (an instruction or a past
+// correction) and how similar its text is to the query.
+struct RetrievalHit {
+  std::string key;          // the node's key in the graph, e.g. "episode/3f2a…/task_feedback/0"
+  std::string text;         // the text that matched
+  double similarity = 0.0;  // cosine of the embeddings
+};
+
+// What a retrieval returns: the prompt's examples text and the hits behind it.
+struct Retrieved {
+  std::string examples;  // empty: nothing found (the prompt's section stays "None.")
+  std::vector<RetrievalHit> hits;
+};
+
+// One retrieval: what was asked and what it returned.
 struct RetrievalRecord {
   RetrievalPoint point = RetrievalPoint::kPlanTasks;
   std::string query;     // the instruction, or the correction at the confirm points
   std::string examples;
+  std::vector<RetrievalHit> hits;
+};
+
+// One Pose Fix call: the problems shown to the model, in the pose round it happened.
+struct PoseFixEvent {
+  int pose_round = 0;
+  std::vector<std::string> problems;
 };
 
 // A Plan Tasks answer that did not parse, shown to the model again with its problems.
@@ -80,8 +101,12 @@ struct AgentState {
   AgentMode mode = AgentMode::kKecra;
   std::string instruction;
   std::string environment;  // the latest environment description (re-perceived after each execution round)
+  // Every environment description, in order: [0] at the start, [j] the one pose round j planned from.
+  std::vector<std::string> environments;
 
   std::vector<vocab::SubTask> tasks;   // the latest task list
+  // Every task list shown at Confirm Tasks, in order: task_feedback[i] corrected task_lists[i].
+  std::vector<std::vector<vocab::SubTask>> task_lists;
   std::vector<vocab::Pose> poses;      // the latest valid pose list (what Execute runs)
   std::vector<std::string> task_feedback;  // the operator's task corrections, in order
   std::vector<std::string> pose_feedback;  // the operator's corrections after executions
@@ -91,7 +116,8 @@ struct AgentState {
   std::optional<TaskReask> task_reask;            // set while a malformed task answer is re-asked
   std::vector<llm::ChatMessage> pose_conversation;  // Generate Poses and its Pose Fix turns
   std::vector<vocab::PoseIssue> pose_issues;        // what is wrong with the last pose answer
-  std::vector<ExecutionRecord> executions;          // every execution, in order; the last feeds Confirm Poses
+  std::vector<ExecutionRecord> executions;          // every execution, in order; the last feeds Confirm Poses;
+                                                    // pose_feedback[j] followed executions[j]
 
   int steps = 0;             // the paper's steps: Plan Tasks, Confirm Tasks, Generate Poses, Confirm Poses visits
   int fixes = 0;             // Pose Fix calls in the episode
@@ -109,6 +135,7 @@ struct AgentState {
   std::vector<AnswerRecord> answers;
   std::vector<std::string> validation_errors;  // task-list and pose problems, worded
   std::vector<RetrievalRecord> retrievals;
+  std::vector<PoseFixEvent> pose_fix_events;
 };
 
 void to_json(nlohmann::json& j, const AgentState& state);

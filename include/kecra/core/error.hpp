@@ -24,6 +24,13 @@ class SimulationError : public Error {
   using Error::Error;
 };
 
+// A database file (checkpoints, cache, knowledge graph) could not be opened, read or written:
+// the message names the store, the file and SQLite's reason.
+class StorageError : public Error {
+ public:
+  using Error::Error;
+};
+
 // Off-screen OpenGL could not be set up or used.
 class RenderError : public Error {
  public:

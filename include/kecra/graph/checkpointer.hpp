@@ -17,6 +17,7 @@
 //     created_at     TEXT NOT NULL)   -- UTC, ISO 8601 with milliseconds
 //   index graph_checkpoints_thread(thread_id, checkpoint_id)
 //   graph_meta(name TEXT PRIMARY KEY, value TEXT)   -- "schema_version" = 1
+// The schema is applied through kecra::sqlite::Database::Migrate (version 1 is the layout above).
 #pragma once
 
 #include <cstdint>
@@ -30,7 +31,9 @@
 
 #include <nlohmann/json.hpp>
 
-struct sqlite3;
+namespace kecra::sqlite {
+class Database;
+}  // namespace kecra::sqlite
 
 namespace kecra::graph {
 
@@ -84,8 +87,8 @@ struct NewCheckpoint {
 class Checkpointer {
  public:
   // Opens or creates the store at `path` (":memory:" for a private in-memory one; otherwise the
-  // folder must exist). Throws kecra::Error naming the file and SQLite's message, also when the
-  // file holds another schema version.
+  // folder must exist). Throws kecra::StorageError (a kecra::Error) naming the file and SQLite's
+  // message, also when the file is not a SQLite database or was written by a newer schema version.
   explicit Checkpointer(const std::filesystem::path& path);
   ~Checkpointer();
   Checkpointer(const Checkpointer&) = delete;
@@ -113,8 +116,8 @@ class Checkpointer {
  private:
   Checkpoint GetLocked(std::int64_t checkpoint_id);
   std::filesystem::path path_;
-  sqlite3* db_ = nullptr;
-  std::mutex mutex_;
+  std::unique_ptr<sqlite::Database> db_;
+  std::mutex mutex_;  // guards db_
 };
 
 }  // namespace kecra::graph

@@ -46,10 +46,11 @@ class LlmError : public Error {
   int http_status_;
 };
 
-// The SQLite record/replay cache could not be opened, read or written.
-class CacheError : public Error {
+// The SQLite record/replay cache could not be opened, read or written. A StorageError, so code
+// that handles every store's failures alike catches it too.
+class CacheError : public StorageError {
  public:
-  using Error::Error;
+  using StorageError::StorageError;
 };
 
 }  // namespace kecra::llm

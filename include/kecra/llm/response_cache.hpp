@@ -1,11 +1,12 @@
 // The record/replay cache: answers of model calls in SQLite, keyed by the SHA-256 of the
 // canonical request, so that a recorded run can be re-scored bit for bit without a server.
 //
-// Schema (one file, WAL journal):
+// Schema (one file, WAL journal, synchronous=NORMAL):
 //   llm_cache(key TEXT PRIMARY KEY, endpoint TEXT, model TEXT, request TEXT, response TEXT,
 //             created_at TEXT)   -- request: canonical JSON; response: stored answer JSON
-//   llm_cache_meta(name TEXT PRIMARY KEY, value TEXT)  -- "schema_version"
+//   llm_cache_meta(name TEXT PRIMARY KEY, value TEXT)  -- "schema_version" = 1
 // Neither table holds the API key: requests are stored in canonical form, which has none.
+// The schema is applied through kecra::sqlite::Database::Migrate (version 1 is the layout above).
 #pragma once
 
 #include <cstdint>
@@ -20,7 +21,9 @@
 #include "kecra/llm/chat_model.hpp"
 #include "kecra/llm/embedder.hpp"
 
-struct sqlite3;
+namespace kecra::sqlite {
+class Database;
+}  // namespace kecra::sqlite
 
 namespace kecra::llm {
 
@@ -58,11 +61,13 @@ struct CacheStats {
 };
 
 // A SQLite cache file. Safe to use from several threads at once (one connection behind a
-// mutex) and from several processes (WAL journal, busy timeout).
+// mutex) and from several processes (WAL journal, busy timeout). Every SQLite failure is a
+// CacheError whose message names the LLM cache file and SQLite's reason.
 class ResponseCache {
  public:
   // Opens or creates the cache at `path` (its folder must exist). Throws CacheError naming the
-  // file and SQLite's message, also when the file was written by another schema version.
+  // file and SQLite's message, also when the file is not a SQLite database or was written by a
+  // newer schema version.
   static std::unique_ptr<ResponseCache> Open(const std::filesystem::path& path);
 
   ~ResponseCache();
@@ -80,14 +85,15 @@ class ResponseCache {
   // Deletes every entry; returns how many there were.
   std::int64_t Clear();
 
+  // The file this cache was opened on.
   const std::filesystem::path& path() const { return path_; }
 
  private:
-  ResponseCache(std::filesystem::path path, sqlite3* db);
+  ResponseCache(std::filesystem::path path, std::unique_ptr<sqlite::Database> db);
 
   std::filesystem::path path_;
-  sqlite3* db_;
-  std::mutex mutex_;
+  std::unique_ptr<sqlite::Database> db_;
+  std::mutex mutex_;  // guards db_ and counters_
   CacheStats counters_;
 };
 
