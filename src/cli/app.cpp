@@ -28,7 +28,7 @@ int RunApp(int argc, char** argv) {
   app.set_version_flag("--version", VersionText());
   app.require_subcommand(1);
   std::vector<std::pair<std::unique_ptr<Command>, CLI::App*>> commands;
-  for (auto make : {MakeRenderCommand, MakeExecCommand, MakeChatCommand, MakeTrialCommand, MakeLlmCommand, MakePerceiveCommand}) {
+  for (auto make : {MakeRenderCommand, MakeExecCommand, MakeChatCommand, MakeTrialCommand, MakeLlmCommand, MakeKgCommand, MakePerceiveCommand}) {
     std::unique_ptr<Command> command = make();
     CLI::App* node = command->Register(app);
     commands.emplace_back(std::move(command), node);

@@ -21,6 +21,8 @@ class ChatCommand final : public Command {
     CLI::App* cmd = app.add_subcommand("chat", "Talk to the assistant at the terminal (you are the operator)");
     AddSessionOptions(*cmd, options_);
     options_.images = "kecra_chat_images";
+    options_.memory = "file";  // a person's sessions build one graph over time
+    options_.kg_file = "kecra_kg.db";
     cmd->add_option("--instruction", instruction_, "The instruction (default: asked at the prompt)");
     cmd->add_option("--thread", thread_, "Thread id in the checkpoint database (default: chat-<time>)");
     cmd->add_option("--resume", resume_, "Resume this thread from its last checkpoint instead of starting one");
@@ -29,8 +31,9 @@ class ChatCommand final : public Command {
 
   int Run() override {
     scenario::LoadedScenario loaded = scenario::LoadScenarioWithModel(scenario::FindScenario(options_.scenario));
-    auto bench = OpenWorkbench(options_, std::move(loaded.model));
-    harness::Cell cell(*bench, loaded.scenario, options_.layout_seed, CellOptionsOf(options_));
+    Session session = OpenSession(options_, std::move(loaded.model));
+    auto& bench = session.bench;
+    harness::Cell cell(*bench, loaded.scenario, options_.layout_seed, session.cell);
     operators::TerminalOperator op(std::cin, std::cout, &bench->checkpoints());
     std::cout << "kecra chat: scenario " << loaded.scenario.name << ", mode " << options_.mode << ", "
               << bench->chat().Describe() << "\nObjects on the table: " << Join(cell.objects())

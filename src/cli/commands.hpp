@@ -22,5 +22,6 @@ std::unique_ptr<Command> MakeChatCommand();
 std::unique_ptr<Command> MakeTrialCommand();
 std::unique_ptr<Command> MakePerceiveCommand();
 std::unique_ptr<Command> MakeLlmCommand();
+std::unique_ptr<Command> MakeKgCommand();
 
 }  // namespace kecra::cli

@@ -1,6 +1,6 @@
 // The options `kecra chat` and `kecra trial` share (the mode, the LLM backend and its cache, the
-// perception mode, the checkpoint store, the image folder) and their translation into the
-// harness's settings (private to the command line).
+// perception mode, the checkpoint store, the image folder, long-term memory) and their
+// translation into the harness's settings (private to the command line).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -9,6 +9,7 @@
 #include <string>
 
 #include "kecra/harness/cell.hpp"
+#include "kecra/memory/episode_memory.hpp"
 
 namespace kecra::cli {
 
@@ -25,15 +26,26 @@ struct SessionOptions {
   bool oracle = false;
   std::string checkpoints = "kecra_checkpoints.db";
   std::string images;                // folder for checkpoint images (empty: none)
+  std::string embedding_model;       // openai embeddings (default text-embedding-3-small)
+  std::string memory = "fresh";      // fresh, file or frozen (kecra mode)
+  std::string kg_file;               // the knowledge-graph file (file, frozen)
+  memory::RetrievalOptions retrieval;
+};
+
+// What a session opened: the workbench, long-term memory (kecra mode only) and the cell options
+// that use it.
+struct Session {
+  std::unique_ptr<harness::Workbench> bench;
+  std::unique_ptr<memory::EpisodeMemory> memory;
+  harness::CellOptions cell;
 };
 
 // Adds the shared options to a subcommand.
 void AddSessionOptions(CLI::App& command, SessionOptions& options);
 
-// The workbench the options describe, over `scene`. Throws InputError for a bad mode, backend or
-// cache mode, and for a checkpoint file that cannot be opened.
-std::unique_ptr<harness::Workbench> OpenWorkbench(const SessionOptions& options, std::unique_ptr<sim::SceneModel> scene);
-// The cell options the options describe (throws InputError for an unknown mode).
-harness::CellOptions CellOptionsOf(const SessionOptions& options);
+// The session the options describe, over `scene`. Throws InputError for a bad mode, backend,
+// cache mode or memory scope, StorageError for a checkpoint or graph file that cannot be used
+// (and InputError for a graph of another embedder), before anything runs.
+Session OpenSession(const SessionOptions& options, std::unique_ptr<sim::SceneModel> scene);
 
 }  // namespace kecra::cli

@@ -56,14 +56,15 @@ class TrialCommand final : public Command {
     request.existing = resume_ ? harness::ExistingThread::kResume
                                : (restart_ ? harness::ExistingThread::kRestart : harness::ExistingThread::kRefuse);
     request.on_turn = PrintTurn;
-    auto bench = OpenWorkbench(options_, std::move(model));
+    Session session = OpenSession(options_, std::move(model));
+    auto& bench = session.bench;
     try {
       harness::TrialThread(bench->checkpoints(), request);
     } catch (const InputError& e) {  // an earlier run of this trial is in the checkpoint database
       throw InputError(std::string(e.what()) + "; pass --resume to continue it, or --restart to run the trial again on a new thread");
     }
     const scenario::Scenario& s = *request.spec.scenario;
-    harness::CellOptions cell = CellOptionsOf(options_);
+    harness::CellOptions& cell = session.cell;
     std::unique_ptr<Recorder> recorder;
     if (!video_.empty()) {
       recorder = std::make_unique<Recorder>(bench->scene(), video_, s.width, s.height, 30.0);
@@ -89,6 +90,12 @@ class TrialCommand final : public Command {
     std::cout << "status: " << harness::TrialStatusName(r.status) << "\nsteps: " << r.steps << "\nfixes: " << r.fixes
               << "\nllm calls: " << r.llm_calls << " (" << r.prompt_tokens << " prompt + " << r.completion_tokens
               << " completion tokens)\ndetail: " << r.detail << "\n";
+;
+    for (const auto& retrieval : r.retrievals) {
+      std::cout << "retrieval at " << NameOf(agent::kRetrievalPointNames, retrieval.point) << ": " << retrieval.hits.size() << " hits";
+      for (const auto& hit : retrieval.hits) std::cout << "; " << Fixed(hit.similarity, 2) << " \"" << hit.text << "\"";
+      std::cout << "\n";
+    }
     if (recorder) std::cout << "video: " << recorder->count() << " frames to " << recorder->destination() << "\n";
     return r.status == harness::TrialStatus::kSuccess ? 0 : 1;
   }

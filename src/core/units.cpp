@@ -5,16 +5,14 @@
 
 namespace kecra {
 
-std::string Cm(double metres) {
+std::string Fixed(double value, int decimals) {
   std::ostringstream out;
-  out << std::fixed << std::setprecision(1) << metres * 100.0;
+  out << std::fixed << std::setprecision(decimals) << value;
   return out.str();
 }
 
-std::string Deg(double radians, int decimals) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(decimals) << Degrees(radians);
-  return out.str();
-}
+std::string Cm(double metres) { return Fixed(metres * 100.0, 1); }
+
+std::string Deg(double radians, int decimals) { return Fixed(Degrees(radians), decimals); }
 
 }  // namespace kecra

@@ -75,6 +75,7 @@ Cell::Cell(Workbench& bench, const scenario::Scenario& s, std::uint64_t layout_s
   parts.perceiver = &bench.perceiver();
   parts.chat = &bench.chat().model();
   parts.checkpoints = &bench.checkpoints();
+  parts.memory = options.memory;
   parts.slips = SlipsOf(s, scene);
   agent::AgentConfig config;
   config.mode = options.mode;

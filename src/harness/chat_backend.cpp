@@ -1,6 +1,7 @@
 #include "kecra/harness/chat_backend.hpp"
 
 #include "kecra/core/error.hpp"
+#include "kecra/llm/offline_embedder.hpp"
 #include "kecra/llm/openai_client.hpp"
 #include "kecra/planner/reference_planner.hpp"
 
@@ -9,12 +10,25 @@ namespace {
 
 constexpr const char* kDefaultOpenAiModel = "gpt-4o";
 
-std::unique_ptr<llm::ChatModel> MakeBackend(const LlmSettings& s) {
-  if (s.backend == "reference") return planner::MakeReferencePlanner(s.seed);
+llm::OpenAiConfig ServerConfig(const LlmSettings& s) {
   llm::OpenAiConfig config = llm::OpenAiConfig::FromEnvironment();
   if (!s.base_url.empty()) config.base_url = s.base_url;
+  if (!s.embedding_model.empty()) config.embedding_model = s.embedding_model;
+  return config;
+}
+
+std::unique_ptr<llm::ChatModel> MakeBackend(const LlmSettings& s) {
+  if (s.backend == "reference") return planner::MakeReferencePlanner(s.seed);
+  const llm::OpenAiConfig config = ServerConfig(s);
   config.RequireKey();
   return std::make_unique<llm::OpenAiChatModel>(config);
+}
+
+// The embedder that goes with the backend; a server's is built even in replay (its model id keys
+// the cache) but is then never called.
+std::unique_ptr<llm::Embedder> MakeEmbedder(const LlmSettings& s) {
+  if (s.backend == "reference") return std::make_unique<llm::OfflineEmbedder>();
+  return std::make_unique<llm::OpenAiEmbedder>(ServerConfig(s));
 }
 
 }  // namespace
@@ -29,11 +43,17 @@ std::unique_ptr<ChatBackend> ChatBackend::Open(const LlmSettings& s) {
   out->seed_ = s.seed;
   out->model_name_ = s.backend == "openai" ? (s.model.empty() ? kDefaultOpenAiModel : s.model) : planner::kReferencePlannerModel;
   std::unique_ptr<llm::ChatModel> backend = replay ? nullptr : MakeBackend(s);
+  std::unique_ptr<llm::Embedder> embedder = MakeEmbedder(s);
+  if (s.cache_path.empty() || s.backend == "reference") {
+    // The offline embedder is cheap and deterministic: it is never cached.
+    out->embedder_ = std::move(embedder);
+  }
   if (s.cache_path.empty()) {
     out->chat_ = std::move(backend);
   } else {
     out->cache_ = llm::ResponseCache::Open(s.cache_path);
     out->chat_ = std::make_unique<llm::CachingChatModel>(std::move(backend), out->cache_.get(), s.cache_mode);
+    if (!out->embedder_) out->embedder_ = std::make_unique<llm::CachingEmbedder>(std::move(embedder), out->cache_.get(), s.cache_mode);
   }
   return out;
 }
@@ -43,6 +63,7 @@ std::unique_ptr<ChatBackend> ChatBackend::Wrap(std::unique_ptr<llm::ChatModel> m
   if (!model) throw InputError("ChatBackend::Wrap: no chat model");
   std::unique_ptr<ChatBackend> out(new ChatBackend());
   out->chat_ = std::move(model);
+  out->embedder_ = std::make_unique<llm::OfflineEmbedder>();
   out->model_name_ = std::move(model_name);
   out->seed_ = seed;
   return out;

@@ -123,6 +123,7 @@ TrialResult RunTrial(Workbench& bench, const TrialRequest& request, const CellOp
     result.steps = episode.steps;
     result.fixes = episode.fixes;
     result.llm_calls = episode.llm_calls;
+    result.retrievals = episode.state.retrievals;
     for (const auto& call : episode.state.llm_calls) {
       result.prompt_tokens += call.prompt_tokens;
       result.completion_tokens += call.completion_tokens;

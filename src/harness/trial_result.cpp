@@ -41,7 +41,8 @@ void to_json(json& j, const TrialResult& r) {
        {"timings", r.timings},
        {"verdicts", r.verdicts},
        {"perception", r.perception},
-       {"dialogue", r.dialogue}};
+       {"dialogue", r.dialogue},
+       {"retrievals", r.retrievals}};
 }
 
 void from_json(const json& j, TrialResult& r) {
@@ -73,6 +74,7 @@ void from_json(const json& j, TrialResult& r) {
     r.verdicts = j.at("verdicts").get<std::vector<GoalVerdict>>();
     r.perception = j.at("perception").get<PerceptionCheck>();
     r.dialogue = j.at("dialogue").get<std::vector<DialogueTurn>>();
+    r.retrievals = j.at("retrievals").get<std::vector<agent::RetrievalRecord>>();
   } catch (const json::exception& e) {
     throw Error(std::string("not a trial record: ") + e.what());
   }

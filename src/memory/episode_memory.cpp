@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 
 #include "kecra/core/error.hpp"
 #include "kecra/core/sha256.hpp"
 #include "kecra/core/text.hpp"
+#include "kecra/core/units.hpp"
 
 namespace kecra::memory {
 namespace {
@@ -36,12 +36,6 @@ std::vector<std::string> EventTexts(const motion::ExecutionReport& report) {
   for (const auto& issue : report.issues) out.push_back(issue.Text());
   for (const auto& event : report.events) out.push_back(event.text);
   return out;
-}
-
-std::string Similarity(double value) {
-  char text[16];
-  std::snprintf(text, sizeof text, "%.2f", value);
-  return text;
 }
 
 std::string Plural(std::size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); }
@@ -166,6 +160,16 @@ UnfoldedEpisode Unfold(const std::string& thread_id, const agent::AgentState& st
   return out;
 }
 
+std::unique_ptr<EpisodeMemory> OpenMemory(const MemorySettings& settings, llm::Embedder& embedder) {
+  settings.retrieval.Validate();
+  return std::make_unique<EpisodeMemory>(OpenGraph(settings), embedder, settings.retrieval);
+}
+
+EpisodeMemory::EpisodeMemory(std::unique_ptr<kg::GraphStore> graph, llm::Embedder& embedder, RetrievalOptions options)
+    : EpisodeMemory(*graph, embedder, options) {
+  owned_ = std::move(graph);
+}
+
 EpisodeMemory::EpisodeMemory(kg::GraphStore& graph, llm::Embedder& embedder, RetrievalOptions options)
     : graph_(graph), embedder_(embedder), options_(options) {
   options_.Validate();
@@ -243,7 +247,7 @@ agent::Retrieved EpisodeMemory::PlanExamples(const std::string& instruction, con
     const kg::Node n = graph_.GetNode(hit.node_id);
     const json& p = n.properties;
     const int corrections = p.value("corrections", 0);
-    std::string block = "Example " + std::to_string(++number) + " (similarity " + Similarity(hit.similarity) +
+    std::string block = "Example " + std::to_string(++number) + " (similarity " + Fixed(hit.similarity, 2) +
                         "; a past episode, approved after " + Plural(static_cast<std::size_t>(corrections), "correction", "corrections") + ")\n";
     block += "Instruction: " + p.value("instruction", "") + "\n";
     for (const auto& line : p.value("feedback", std::vector<std::string>{})) block += "Feedback: " + line + "\n";
@@ -283,7 +287,7 @@ agent::Retrieved EpisodeMemory::Corrections(const std::string& correction, const
       return tasks ? vocab::FormatTaskList(l.properties.at("tasks").get<std::vector<vocab::SubTask>>())
                    : vocab::FormatPoseList(l.properties.at("poses").get<std::vector<vocab::Pose>>());
     };
-    std::string block = "Example " + std::to_string(++number) + " (similarity " + Similarity(hit.similarity) + "; " + label + ")\n";
+    std::string block = "Example " + std::to_string(++number) + " (similarity " + Fixed(hit.similarity, 2) + "; " + label + ")\n";
     block += "Instruction: " + n.properties.value("instruction", "") + "\n";
     block += "Before: " + list(*before) + "\n";
     if (n.kind == kExecutionFailure) {

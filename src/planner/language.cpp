@@ -987,7 +987,7 @@ void ReadFeedback(const Lexicon& lex, const std::vector<std::string>& lines, con
   }
 }
 
-double InstructionSimilarity(const Lexicon& lex, std::string_view a, std::string_view b) {
+double InstructionSimilarity(const Lexicon& lex, std::string_view a, std::string_view b, bool mask_objects) {
   const auto words = [&](std::string_view text) {
     std::set<std::string> out;
     for (const auto& w : Normalize(lex, text)) {
@@ -997,7 +997,7 @@ double InstructionSimilarity(const Lexicon& lex, std::string_view a, std::string
         for (const auto& p : ps) object_word = object_word || (p.size() == 1 && p[0] == w);
       }
       if (w == "the" || w == "a" || w == "an") continue;
-      out.insert(object_word ? "<object>" : w);
+      out.insert(object_word && mask_objects ? "<object>" : w);
     }
     return out;
   };

@@ -167,6 +167,11 @@ std::vector<PromptExample> ParseExamples(std::string_view text) {
     } else if (key == "feedback" || key == "correction" || key == "operator feedback" || key == "operator") {
       if (!IsNone(value)) current.feedback.push_back(value);
       open = true;
+    } else if (key == "before" || key == "incorrect" || key == "rejected") {
+      current.before_json = value;
+      json_target = &current.before_json;
+      depth = depth_of(value);
+      open = true;
     } else if (key.find("tasks") != std::string::npos || key == "task list" || key == "plan") {
       current.tasks_json = value;
       json_target = &current.tasks_json;

@@ -90,6 +90,10 @@ struct Context {
   FeedbackKnowledge examples;  // feedback lines inside retrieved examples
   std::map<std::string, std::string> example_readings;  // relation group -> relation in an example plan
   std::map<std::string, std::string> reading_source;    // relation group -> the example's instruction
+  // The same for an example's move of the same object relative to the same reference, which
+  // decides before any other example: "group|object|reference" -> relation, and its source.
+  std::map<std::string, std::string> pair_readings;
+  std::map<std::string, std::string> pair_source;
 };
 
 struct TaskEntry {
@@ -134,15 +138,38 @@ class Planner {
     }
   }
 
-  // Reads feedback and examples into the context.
+  // Reads feedback and examples into the context. Examples are read least similar first, so that
+  // the most similar one that says anything about a word (its approved plan's reading, else a
+  // preference stated in its feedback) decides it: similarity with object words masked, then
+  // with them, then the earlier in the prompt. An example that moved the same object relative to
+  // the same reference decides that move before any other.
   void Learn(const std::string& last_object) {
-    std::vector<std::pair<double, const PromptExample*>> ranked;
-    for (const PromptExample& ex : view_.examples) {
-      ranked.emplace_back(InstructionSimilarity(lex_, ex.instruction, view_.instruction), &ex);
+    struct Ranked {
+      double masked, plain;
+      std::size_t order;
+      const PromptExample* example;
+    };
+    std::vector<Ranked> ranked;
+    for (std::size_t i = 0; i < view_.examples.size(); ++i) {
+      const PromptExample& ex = view_.examples[i];
+      ranked.push_back({InstructionSimilarity(lex_, ex.instruction, view_.instruction),
+                        InstructionSimilarity(lex_, ex.instruction, view_.instruction, false), i, &ex});
     }
-    std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (const auto& [similarity, ex] : ranked) {  // least similar first: the most similar wins
+    std::sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) {
+      if (a.masked != b.masked) return a.masked < b.masked;
+      if (a.plain != b.plain) return a.plain < b.plain;
+      return a.order > b.order;
+    });
+    for (const Ranked& r : ranked) {
+      const PromptExample* ex = r.example;
+      FeedbackKnowledge own;
+      ReadFeedback(lex_, ex->feedback, {}, "", PlanContext{}, own);
       ReadFeedback(lex_, ex->feedback, {}, "", PlanContext{}, ctx_.examples);
+      for (const auto& [group, relation] : own.preference) {
+        if (group == "*") continue;
+        ctx_.example_readings[group] = relation;
+        ctx_.reading_source[group] = ex->instruction;
+      }
       if (ex->tasks_json.empty()) continue;
       const InstructionParse ex_parse = ParseInstruction(lex_, ex->instruction, {});
       std::vector<TaskEntry> placements;
@@ -157,6 +184,9 @@ class Planner {
         if (g && g->readings.size() > 1) {
           ctx_.example_readings[g->group] = placements[k].relation;
           ctx_.reading_source[g->group] = ex->instruction;
+          const std::string pair = g->group + "|" + placements[k].object + "|" + placements[k].reference;
+          ctx_.pair_readings[pair] = placements[k].relation;
+          ctx_.pair_source[pair] = ex->instruction;
         }
         ++k;
       }
@@ -245,22 +275,36 @@ class Planner {
       if (!refused(ctx_.now, s.object) && !refused(ctx_.now, g->group) && !refused(ctx_.now, "*")) readings.push_back(r);
     }
     if (readings.empty()) readings = g->readings;
-    for (const FeedbackKnowledge* kb : {&ctx_.now, &ctx_.examples}) {
-      if (auto it = kb->preference.find(g->group); it != kb->preference.end()) {
-        s.relation = it->second;
-        s.note = "'" + g->group + "' read as the operator said (" + it->second + ")";
-        return;
-      }
-      if (auto it = kb->preference.find("*"); it != kb->preference.end() && g->readings.size() > 1 &&
-                                              std::count(g->readings.begin(), g->readings.end(), it->second)) {
-        s.relation = it->second;
-        s.note = "'" + g->group + "' read as the operator prefers (" + it->second + ")";
-        return;
-      }
+    // A preference for any ambiguous word ("I want it on the left") that is among the readings.
+    const auto general = [&](const FeedbackKnowledge& kb) -> const std::string* {
+      const auto it = kb.preference.find("*");
+      return it != kb.preference.end() && g->readings.size() > 1 && std::count(g->readings.begin(), g->readings.end(), it->second)
+                 ? &it->second
+                 : nullptr;
+    };
+    if (auto it = ctx_.now.preference.find(g->group); it != ctx_.now.preference.end()) {
+      s.relation = it->second;
+      s.note = "'" + g->group + "' read as the operator said (" + it->second + ")";
+      return;
+    }
+    if (const std::string* any = general(ctx_.now)) {
+      s.relation = *any;
+      s.note = "'" + g->group + "' read as the operator prefers (" + *any + ")";
+      return;
+    }
+    if (auto it = ctx_.pair_readings.find(g->group + "|" + s.object + "|" + s.reference); it != ctx_.pair_readings.end()) {
+      s.relation = it->second;
+      s.note = "'" + g->group + "' read as in the example about the same cubes \"" + ctx_.pair_source.at(it->first) + "\"";
+      return;
     }
     if (auto it = ctx_.example_readings.find(g->group); it != ctx_.example_readings.end()) {
       s.relation = it->second;
       s.note = "'" + g->group + "' read as in the example \"" + ctx_.reading_source.at(g->group) + "\"";
+      return;
+    }
+    if (const std::string* any = general(ctx_.examples)) {
+      s.relation = *any;
+      s.note = "'" + g->group + "' read as an example's operator preferred (" + *any + ")";
       return;
     }
     if (readings.size() == 1) {

@@ -138,6 +138,9 @@ struct AgentState {
   std::vector<PoseFixEvent> pose_fix_events;
 };
 
+void to_json(nlohmann::json& j, const RetrievalRecord& record);
+// Throws nlohmann::json::exception or InputError (an unknown point) for a malformed record.
+void from_json(const nlohmann::json& j, RetrievalRecord& record);
 void to_json(nlohmann::json& j, const AgentState& state);
 // Throws kecra::Error naming the field for a state this version cannot read (another layout
 // version, a missing or mistyped field).

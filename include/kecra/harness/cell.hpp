@@ -61,6 +61,9 @@ struct CellOptions {
   bool oracle_perception = false;     // ablation: describe the scene from ground truth
   std::filesystem::path image_dir;    // checkpoint images (empty: none)
   motion::ExecutorOptions executor;   // speeds, timeouts, an on_frame hook (a video)
+  // Long-term memory for the full mode (must outlive the cell; null: none). A stream of trials
+  // shares one, so knowledge accumulates in trial order; no-kg and prompt-only never touch it.
+  agent::LongTermMemory* memory = nullptr;
 };
 
 // One scenario at the cell. The workbench and the scenario must outlive it.

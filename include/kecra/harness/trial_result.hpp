@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "kecra/agent/state.hpp"
 #include "kecra/core/enum_names.hpp"
 
 namespace kecra::harness {
@@ -101,6 +102,8 @@ struct TrialResult {
   std::vector<GoalVerdict> verdicts;
   PerceptionCheck perception;
   std::vector<DialogueTurn> dialogue;
+  // What long-term memory was asked and found (kecra mode only; the episode holds the same).
+  std::vector<agent::RetrievalRecord> retrievals;
 };
 
 void to_json(nlohmann::json& j, const TrialResult& result);

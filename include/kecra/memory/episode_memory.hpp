@@ -65,6 +65,11 @@ struct MemorySettings {
 // that cannot be used (not SQLite, a newer schema, missing when frozen).
 std::unique_ptr<kg::GraphStore> OpenGraph(const MemorySettings& settings);
 
+class EpisodeMemory;
+// The memory `settings` name, over its own graph (OpenGraph), embedding with `embedder` (which
+// must outlive it). Throws like OpenGraph and the EpisodeMemory constructor.
+std::unique_ptr<EpisodeMemory> OpenMemory(const MemorySettings& settings, llm::Embedder& embedder);
+
 // One node of an unfolded episode, before it is stored (embeddings are added by Remember).
 struct UnfoldedNode {
   std::string kind;
@@ -94,6 +99,8 @@ class EpisodeMemory final : public agent::LongTermMemory {
   // `graph` and `embedder` must outlive it. Throws InputError, before anything is written, when
   // the graph holds vectors of another embedder (another model id or dimension), and for bad options.
   EpisodeMemory(kg::GraphStore& graph, llm::Embedder& embedder, RetrievalOptions options);
+  // The same over a graph it owns.
+  EpisodeMemory(std::unique_ptr<kg::GraphStore> graph, llm::Embedder& embedder, RetrievalOptions options);
 
   agent::Retrieved PlanExamples(const std::string& instruction, const std::string& environment) override;
   agent::Retrieved TaskCorrectionExamples(const std::string& instruction, const std::string& correction) override;
@@ -121,6 +128,7 @@ class EpisodeMemory final : public agent::LongTermMemory {
   // Examples of past corrections among `kinds`: the list before, the feedback, the list after.
   agent::Retrieved Corrections(const std::string& correction, const std::vector<std::string>& kinds, const char* label);
 
+  std::unique_ptr<kg::GraphStore> owned_;  // set by the owning constructor
   kg::GraphStore& graph_;
   llm::Embedder& embedder_;
   RetrievalOptions options_;

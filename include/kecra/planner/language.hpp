@@ -80,7 +80,8 @@ void ReadFeedback(const Lexicon& lexicon, const std::vector<std::string>& lines,
                   const std::vector<EnvObject>& objects, const std::string& last_object,
                   const PlanContext& plan, FeedbackKnowledge& knowledge);
 
-// Jaccard similarity of two instructions' words, with object words (colours, nouns) masked.
-double InstructionSimilarity(const Lexicon& lexicon, std::string_view a, std::string_view b);
+// Jaccard similarity of two instructions' words, with object words (colours, nouns) masked
+// unless `mask_objects` is false.
+double InstructionSimilarity(const Lexicon& lexicon, std::string_view a, std::string_view b, bool mask_objects = true);
 
 }  // namespace kecra::planner

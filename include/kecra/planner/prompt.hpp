@@ -31,11 +31,12 @@ struct EnvObject {
 };
 
 // A retrieved example or demonstration, in the format of docs/reference-planner.md:
-// lines "Instruction: ...", "Feedback: ...", "Tasks: {json}", "Poses: {json}".
+// lines "Instruction: ...", "Before: {json}", "Feedback: ...", "Tasks: {json}", "Poses: {json}".
 struct PromptExample {
   std::string instruction;
   std::vector<std::string> feedback;
-  std::string tasks_json;  // {"tasks": [...]} or empty
+  std::string before_json;  // a past correction's list before the feedback (tasks or poses), or empty
+  std::string tasks_json;  // {"tasks": [...]} or empty (after a correction: the list it led to)
   std::string poses_json;  // {"poses": [...]} or empty
 };
 
