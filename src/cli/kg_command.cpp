@@ -42,7 +42,8 @@ void PrintFrom(kg::GraphStore& graph, const kg::Node& node, int depth, std::set<
     std::cout << p.value("outcome", "") << ", " << p.value("steps", 0) << " steps, " << p.value("corrections", 0) << " corrections, "
               << p.value("fixes", 0) << " pose fixes, mode " << p.value("mode", "") << ", thread " << p.value("thread_id", "");
   } else if (node.kind == "Environment") {
-    std::cout << std::count(p.value("description", "").begin(), p.value("description", "").end(), '\n') + 1 << " lines";
+    const std::string description = p.value("description", "");
+    std::cout << std::count(description.begin(), description.end(), '\n') + 1 << " lines";
   } else if (node.kind == "TaskList") {
     std::cout << p.at("tasks").dump();
   } else if (node.kind == "PoseList") {
@@ -85,6 +86,7 @@ class KgCommand final : public Command {
   }
 
   int Run() override {
+    const kg::ExportFormat format = kg::ParseExportFormat(format_);  // before the file: a bad option is named first
     auto graph = kg::GraphStore::Open(file_, sqlite::Access::kReadOnly);
     if (stats_->parsed()) return Stats(*graph);
     if (show_->parsed()) {
@@ -106,7 +108,6 @@ class KgCommand final : public Command {
       }
       return 0;
     }
-    const kg::ExportFormat format = kg::ParseExportFormat(format_);
     if (output_.empty()) {
       kg::Export(*graph, format, std::cout);
       return std::cout ? 0 : 1;

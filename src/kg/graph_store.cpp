@@ -41,6 +41,19 @@ const std::vector<sqlite::Migration>& Migrations() {
   return steps;
 }
 
+// The dot product of two float vectors of length n, summed in 8 lanes (so that the compiler can
+// vectorise it without reassociating one sum) and then added up.
+float Dot(const float* a, const float* b, std::size_t n) {
+  float lanes[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    for (std::size_t l = 0; l < 8; ++l) lanes[l] += a[i + l] * b[i + l];
+  }
+  float sum = ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3])) + ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]));
+  for (; i < n; ++i) sum += a[i] * b[i];
+  return sum;
+}
+
 json ParseProperties(const std::string& text, const std::string& where) {
   json value = json::parse(text, nullptr, false);
   if (value.is_discarded() || !value.is_object()) throw StorageError(where + " has properties that are not a JSON object");
@@ -337,9 +350,7 @@ std::vector<Hit> GraphStore::Search(const SearchQuery& query) {
   std::vector<Hit> scored;
   scored.reserve(index.ids.size());
   for (std::size_t row = 0; row < index.ids.size(); ++row) {
-    const float* v = index.values.data() + row * dimension;
-    float dot = 0.0f;
-    for (std::size_t i = 0; i < dimension; ++i) dot += q[i] * v[i];
+    const float dot = Dot(q, index.values.data() + row * dimension, dimension);
     if (dot >= query.floor) scored.push_back({index.ids[row], static_cast<double>(dot)});
   }
   const auto better = [](const Hit& a, const Hit& b) { return a.similarity != b.similarity ? a.similarity > b.similarity : a.node_id < b.node_id; };

@@ -217,12 +217,20 @@ class Planner {
     return std::string(dx > 0 ? "in_front_of" : "behind");
   }
 
-  // The steps of the instruction: parsed, else adapted from the most similar example, else a
-  // seeded guess; then what the feedback changes: the object meant instead of the one moved by
-  // mistake, and the steps it says are still missing.
+  // The steps of the instruction: parsed; else its complete moves; else adapted from the most
+  // similar example; else a seeded guess. Then what the feedback changes: the object meant
+  // instead of the one moved by mistake, and the steps it says are still missing.
   std::vector<Step> Steps() {
     InstructionParse parse = ParseInstruction(lex_, view_.instruction, view_.objects);
-    std::vector<Step> steps = parse.understood ? parse.steps : Adapt(parse).value_or(std::vector<Step>{});
+    std::vector<Step> steps;
+    if (parse.understood) {
+      steps = parse.steps;
+    } else {
+      for (const Step& p : parse.steps) {
+        if (!p.guess && p.kind == StepKind::kMove) steps.push_back(p);
+      }
+      if (steps.empty()) steps = Adapt(parse).value_or(std::vector<Step>{});
+    }
     if (steps.empty()) steps = Guess(parse);
     for (Step& s : steps) {
       if (const auto it = ctx_.now.object_for.find(s.object); it != ctx_.now.object_for.end() && it->second != s.reference) {
@@ -291,6 +299,10 @@ class Planner {
       s.relation = *any;
       s.note = "'" + g->group + "' read as the operator prefers (" + *any + ")";
       return;
+    }
+    if (!s.relation.empty()) {  // adapted from an example: kept unless the operator refused it
+      if (std::count(readings.begin(), readings.end(), s.relation) > 0 || std::count(g->readings.begin(), g->readings.end(), s.relation) == 0) return;
+      s.relation.clear();
     }
     if (auto it = ctx_.pair_readings.find(g->group + "|" + s.object + "|" + s.reference); it != ctx_.pair_readings.end()) {
       s.relation = it->second;
@@ -779,11 +791,17 @@ class Planner {
       const auto it = mapping.find(name);
       return it == mapping.end() ? name : it->second;
     };
+    // The example's moves in order, for the relation word each was written with.
+    std::vector<std::string> groups;
+    for (const Step& e : ex_parse.steps) {
+      if (e.kind == StepKind::kMove) groups.push_back(e.group);
+    }
     std::vector<Step> steps;
     for (const TaskEntry& t : ReadTasks(best->tasks_json)) {
       if (t.action != "place" && t.action != "move") continue;
       Step s;
       s.kind = StepKind::kMove;
+      if (steps.size() < groups.size() && ex_parse.understood) s.group = groups[steps.size()];
       s.object = map(t.object);
       s.relation = t.relation;
       s.reference = map(t.reference);
@@ -819,12 +837,6 @@ class Planner {
       s.note = "instruction not understood and no object in the environment description";
       return {s};
     }
-    // Keep the understood steps that are complete, guess the rest.
-    std::vector<Step> steps;
-    for (const Step& p : parse.steps) {
-      if (!p.guess && p.kind == StepKind::kMove) steps.push_back(p);
-    }
-    if (!steps.empty()) return steps;
     s.object = !names.empty() ? names[0] : found[dice_.Pick(found.size(), "guess/object")];
     std::vector<std::string> others;
     for (const auto& n : (names.size() > 1 ? names : found)) {

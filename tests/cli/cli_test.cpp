@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "run_command.hpp"
 
@@ -236,6 +238,103 @@ TEST(CliTrialTest, ReplayOnlyAnswersFromTheCacheWithoutABackend) {
   EXPECT_EQ(missing.status, 1) << missing.output;
   EXPECT_EQ(Field(missing.output, "status"), "llm_error") << missing.output;
   EXPECT_EQ(missing.output.find("OPENAI_API_KEY"), std::string::npos) << missing.output;
+  fs::remove_all(dir);
+}
+
+std::string ReadAll(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+TEST(CliKgTest, TrialsExtendTheGraphFileAndKgReadsIt) {
+  const fs::path dir = TempDir() / "kg";
+  fs::create_directories(dir);
+  const std::string graph = (dir / "kg.db").string();
+  const std::string trial = "trial single_arm --index 0 --memory file --kg " + graph;
+  const auto first = RunKecra(trial);
+  ASSERT_EQ(first.status, 0) << first.output;
+  EXPECT_NE(first.output.find("retrieval at plan_tasks: 0 hits"), std::string::npos) << first.output;
+  // 23 single-arm families: index 23 is the first family again, on its next instruction and layout.
+  const auto second = RunKecra("trial single_arm --index 23 --memory file --kg " + graph);
+  ASSERT_NE(second.status, 2) << second.output;
+  EXPECT_NE(second.output.find("retrieval at plan_tasks: "), std::string::npos) << second.output;
+  EXPECT_EQ(second.output.find("retrieval at plan_tasks: 0 hits"), std::string::npos) << "the first episode is an example\n" << second.output;
+
+  const auto stats = RunKecra("kg stats " + graph);
+  ASSERT_EQ(stats.status, 0) << stats.output;
+  EXPECT_NE(stats.output.find("  Episode: 2\n"), std::string::npos) << stats.output;
+  EXPECT_NE(stats.output.find("HAS_INSTRUCTION: 2"), std::string::npos) << stats.output;
+  EXPECT_NE(stats.output.find("offline-ngram"), std::string::npos) << stats.output;
+
+  const std::string thread = first.output.substr(6, first.output.find(' ', 6) - 6);  // "trial LABEL (file), ..."
+  ASSERT_EQ(thread.rfind("single_arm/sa_01", 0), 0u) << first.output;
+  const auto show = RunKecra("kg show " + graph + " " + thread);
+  ASSERT_EQ(show.status, 0) << show.output;
+  for (const char* part : {"Episode ", "Instruction ", "Environment ", "TaskList ", "PoseList ", "-PLANNED_AS->", "-GENERATED->"}) {
+    EXPECT_NE(show.output.find(part), std::string::npos) << part << "\n" << show.output;
+  }
+  const auto search = RunKecra("kg search " + graph + " \"put the red cube on the blue one\" --kind Instruction --k 1");
+  ASSERT_EQ(search.status, 0) << search.output;
+  EXPECT_EQ(CountLines(search.output), 1) << search.output;
+  EXPECT_NE(search.output.find("Instruction  episode/"), std::string::npos) << search.output;
+
+  const fs::path graphml = dir / "kg.graphml";
+  ASSERT_EQ(RunKecra("kg export " + graph + " --format graphml -o " + graphml.string()).status, 0);
+  EXPECT_NE(ReadAll(graphml).find("<graphml"), std::string::npos);
+  const auto cypher = RunKecra("kg export " + graph + " --format cypher");
+  ASSERT_EQ(cypher.status, 0) << cypher.output;
+  EXPECT_NE(cypher.output.find("HAS_INSTRUCTION"), std::string::npos) << cypher.output.substr(0, 2000);
+
+  // no-kg neither reads nor writes the graph; reading commands leave it as it was.
+  const std::string before = ReadAll(graph);
+  const auto no_kg = RunKecra("trial single_arm --index 2 --mode no-kg --memory file --kg " + graph);
+  ASSERT_NE(no_kg.status, 2) << no_kg.output;
+  EXPECT_EQ(no_kg.output.find("retrieval at"), std::string::npos) << no_kg.output;
+  EXPECT_EQ(ReadAll(graph), before);
+  const auto frozen = RunKecra("trial single_arm --index 2 --memory frozen --kg " + graph);
+  ASSERT_NE(frozen.status, 2) << frozen.output;
+  EXPECT_NE(frozen.output.find("retrieval at plan_tasks: "), std::string::npos) << frozen.output;
+  EXPECT_EQ(ReadAll(graph), before) << "a frozen graph is not written";
+  fs::remove_all(dir);
+}
+
+TEST(CliKgTest, BadGraphFilesAndMemoryOptionsFailWithOneLine) {
+  const fs::path dir = TempDir() / "kg_bad";
+  fs::create_directories(dir);
+  const fs::path text = dir / "notes.txt";
+  { std::ofstream(text) << "not a database\n"; }
+  // Files that cannot be used as a graph: exit 1, one line naming the file.
+  const std::string unusable[] = {
+      "kg stats " + text.string(),
+      "kg stats " + (dir / "missing.db").string(),
+      "kg show " + text.string() + " episode/00",
+      "trial single_arm --index 0 --memory frozen --kg " + (dir / "missing.db").string(),
+      "trial single_arm --index 0 --memory file --kg " + text.string(),
+  };
+  for (const std::string& arguments : unusable) {
+    const auto result = RunKecra(arguments);
+    EXPECT_EQ(result.status, 1) << arguments << "\n" << result.output;
+    EXPECT_EQ(CountLines(result.output), 1) << arguments << "\n" << result.output;
+    EXPECT_NE(result.output.find("knowledge graph " + dir.string()), std::string::npos) << result.output;
+  }
+  // Options that make no sense: exit 2.
+  const std::string cases[] = {
+      "kg export " + text.string() + " --format yaml",
+      "trial single_arm --index 0 --memory fresh --kg " + (dir / "x.db").string(),
+      "trial single_arm --index 0 --memory file",
+      "trial single_arm --index 0 --memory forever",
+      "trial single_arm --index 0 --kg-floor 3",
+  };
+  for (const std::string& arguments : cases) {
+    const auto result = RunKecra(arguments);
+    EXPECT_EQ(result.status, 2) << arguments << "\n" << result.output;
+    EXPECT_EQ(CountLines(result.output), 1) << arguments << "\n" << result.output;
+  }
+  EXPECT_EQ(ReadAll(text), "not a database\n");
+  EXPECT_FALSE(fs::exists(dir / "missing.db"));
+  EXPECT_FALSE(fs::exists(dir / "x.db"));
   fs::remove_all(dir);
 }
 

@@ -1,4 +1,4 @@
-kecra_add_test(harness_test SOURCES harness_test.cpp LIBS kecra_harness kecra_planner LABELS physics)
+kecra_add_test(harness_test SOURCES harness_test.cpp LIBS kecra_harness kecra_planner kecra_memory LABELS physics)
 
 # Every Table 1 goal is reached by a hand-written plan in physics (one layout per family).
 kecra_add_test(table1_physics_test SOURCES table1_physics_test.cpp

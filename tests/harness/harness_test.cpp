@@ -11,6 +11,7 @@
 #include "kecra/core/error.hpp"
 #include "kecra/core/stable_hash.hpp"
 #include "kecra/harness/trial.hpp"
+#include "kecra/memory/episode_memory.hpp"
 #include "kecra/planner/reference_planner.hpp"
 
 namespace kecra::harness {
@@ -147,6 +148,54 @@ TEST_F(HarnessTest, AnEarlierThreadOfTheSameTrialIsRefusedResumedOrRestarted) {
   EXPECT_EQ(again.status, first.status);
   EXPECT_EQ(again.steps, first.steps);
   EXPECT_GT(chat_->calls, calls);
+}
+
+// The same trial, step for step: status, steps, fixes and every line of the dialogue.
+void ExpectSameTrial(const TrialResult& a, const TrialResult& b) {
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.fixes, b.fixes);
+  ASSERT_EQ(a.dialogue.size(), b.dialogue.size());
+  for (std::size_t i = 0; i < a.dialogue.size(); ++i) {
+    EXPECT_EQ(a.dialogue[i].speaker, b.dialogue[i].speaker) << i;
+    EXPECT_EQ(a.dialogue[i].text, b.dialogue[i].text) << i;
+  }
+}
+
+TEST_F(HarnessTest, AFreshMemoryStartsAsNoKgAndTheNextTrialRetrievesTheFirstEpisode) {
+  auto memory = memory::OpenMemory(memory::MemorySettings{}, bench_->chat().embedder());
+  CellOptions kecra;
+  kecra.memory = memory.get();
+  CellOptions no_kg = kecra;  // the same memory handed over: the mode alone keeps it out
+  no_kg.mode = agent::AgentMode::kNoKg;
+
+  const TrialResult plain = RunTrial(*bench_, Request(0), no_kg);
+  EXPECT_TRUE(plain.retrievals.empty());
+  EXPECT_EQ(memory->graph().Stats().nodes, 0) << "no-kg wrote to the graph";
+  TrialRequest again = Request(0);
+  again.existing = ExistingThread::kRestart;  // the same trial, on thread "<label>#2"
+  const TrialResult first = RunTrial(*bench_, again, kecra);
+  ASSERT_EQ(first.retrievals.size(), 1u);  // Plan Tasks asked; nothing was there
+  EXPECT_EQ(first.retrievals.front().point, agent::RetrievalPoint::kPlanTasks);
+  EXPECT_EQ(first.retrievals.front().query, Request(0).spec.instruction);
+  EXPECT_TRUE(first.retrievals.front().hits.empty());
+  ExpectSameTrial(first, plain);
+  ASSERT_EQ(memory->graph().Nodes("Episode").size(), 1u);
+
+  // The same family on its next instruction and layout: the first episode is an example.
+  const int next = static_cast<int>(families_.size());
+  const TrialResult second = RunTrial(*bench_, Request(next), kecra);
+  ASSERT_FALSE(second.retrievals.empty());
+  ASSERT_FALSE(second.retrievals.front().hits.empty()) << second.retrievals.front().query;
+  const agent::RetrievalHit& hit = second.retrievals.front().hits.front();
+  EXPECT_EQ(hit.key, memory->graph().Nodes("Episode").front().key + "/instruction");
+  EXPECT_EQ(hit.text, Request(0).spec.instruction);
+  EXPECT_GE(hit.similarity, memory->options().floor);
+  EXPECT_NE(second.retrievals.front().examples.find("Tasks: "), std::string::npos);
+  EXPECT_EQ(memory->graph().Nodes("Episode").size(), 2u);
+  // The record carries the retrievals through its codec.
+  const nlohmann::json j = second;
+  EXPECT_EQ(j.at("retrievals").at(0).at("hits").at(0).at("key"), hit.key);
 }
 
 }  // namespace
