@@ -707,7 +707,9 @@ std::optional<Point> OffsetOf(const Lexicon& lex, const FeedbackSentence& s) {
 }
 
 // Preference statements: "<word> ... (I) mean ... <direction>", "when I say <word>, put it <direction>".
-bool ReadPreference(const Lexicon& lex, const FeedbackSentence& s, FeedbackKnowledge& kb) {
+// `pending` carries a word named without its meaning to the line's next sentence ("That's not what
+// I meant by 'beside'. To me it means on its right."); a statement that uses it clears it.
+bool ReadPreference(const Lexicon& lex, const FeedbackSentence& s, FeedbackKnowledge& kb, std::optional<std::string>& pending) {
   const std::vector<std::string>& t = s.t;
   std::size_t marker = t.size(), marker_len = 0;
   for (std::size_t i = 0; i < t.size(); ++i) {
@@ -742,9 +744,20 @@ bool ReadPreference(const Lexicon& lex, const FeedbackSentence& s, FeedbackKnowl
     if (!group.empty() && say < t.size()) break;
   }
   // Without a word whose meaning it states this is no preference ("I meant on top of the green
-  // cube" asks for a relation).
+  // cube" asks for a relation), unless the sentence before named the word.
+  std::size_t from = marker < t.size() ? marker + marker_len : group_end;
+  // "what I meant by 'beside' (is on its left)": the word right after "by", after the marker.
+  if (group.empty() && from + 1 < t.size() && marker < t.size() && t[from] == "by") {
+    for (const auto& g : lex.relations) {
+      if (const std::size_t n = MatchAt(t, from + 1, g.phrases); n > 0 && from + 1 + n > group_end) {
+        group = g.group;
+        group_end = from + 1 + n;
+      }
+    }
+    if (!group.empty()) from = group_end;
+  }
+  if (group.empty() && pending && marker < t.size()) group = *pending;
   if (group.empty()) return false;
-  const std::size_t from = marker < t.size() ? marker + marker_len : group_end;
   std::optional<std::string> direction;
   bool negated = false;
   for (const RelationMention& r : Relations(lex, s)) {
@@ -764,7 +777,10 @@ bool ReadPreference(const Lexicon& lex, const FeedbackSentence& s, FeedbackKnowl
     // "within 8 cm": aim well inside the bound, but keep the cubes apart (centres >= 6 cm).
     kb.distance[key] = within ? std::max(0.06, std::min(0.09, length->first - 0.015)) : length->first;
   }
-  return direction.has_value() || length.has_value();
+  const bool stated = direction.has_value() || length.has_value();
+  if (stated) pending.reset();
+  else if (marker < t.size()) pending = group;
+  return stated;
 }
 
 }  // namespace
@@ -788,6 +804,7 @@ void ReadFeedback(const Lexicon& lex, const std::vector<std::string>& lines, con
     std::optional<std::string> line_reference;  // the last named reference of the line
     std::optional<std::string> rejected;        // an object said to be the wrong one, waiting for the right one
     std::set<std::string> line_objects;         // what the line's sentences are about
+    std::optional<std::string> pending_word;    // a word whose meaning the next sentence may state
     for (auto& tokens : sentences) {
       if (tokens.empty()) continue;
       const FeedbackSentence s = ReadSentence(lex, res, std::move(tokens));
@@ -813,7 +830,7 @@ void ReadFeedback(const Lexicon& lex, const std::vector<std::string>& lines, con
       }
       const bool arm_reference = s.Has(lex.arm_references);
       // 1. What an ambiguous word means to the operator.
-      if (ReadPreference(lex, s, kb)) continue;
+      if (ReadPreference(lex, s, kb, pending_word)) continue;
       // 2. Reach complaints ("the left arm can't reach it", "wrong arm"), handovers, drops.
       const bool handover = s.Has(lex.handover_requests) ||
                             std::any_of(s.items.begin(), s.items.end(), [](const Item& i) { return i.type == Item::kVerb && i.value == "handover"; });

@@ -83,6 +83,11 @@ TEST(PlannerLanguageTest, ReadsPreferencesReachAndCorrectionsInFeedback) {
                Objects(), "red cube", PlanContext{}, pose);
   EXPECT_NEAR(pose.target_shift.at("red cube").x, 0.025, 1e-9);
   EXPECT_NEAR(pose.target_shift.at("red cube").y, 0.01, 1e-9);
+  // A word named in one sentence, its meaning stated in the next: a preference, no move of "it".
+  FeedbackKnowledge two;
+  ReadFeedback(Lex(), {"That isn't what I meant by \"near\". For me it means in front of it."}, Objects(), "red cube", PlanContext{}, two);
+  EXPECT_EQ(two.preference.at("near"), "in_front_of");
+  EXPECT_FALSE(two.relation_for.count("red cube"));
   FeedbackKnowledge side;
   ReadFeedback(Lex(), {"it sits to the right of the blue cube now; I want it on the left, about 9 cm away."}, Objects(), "red cube",
                PlanContext{}, side);
