@@ -66,6 +66,21 @@ bool Identical(const harness::TrialResult& a, const harness::TrialResult& b) {
   return true;
 }
 
+std::vector<std::string> Split(const std::string& text, char separator) {
+  std::vector<std::string> out;
+  std::string current;
+  for (char c : text) {
+    if (c == separator) {
+      if (!current.empty()) out.push_back(current);
+      current.clear();
+    } else {
+      current += c;
+    }
+  }
+  if (!current.empty()) out.push_back(current);
+  return out;
+}
+
 double Mean(const std::vector<double>& v) {
   double sum = 0;
   for (double x : v) sum += x;
@@ -133,8 +148,10 @@ int main(int argc, char** argv) {
     all_b.insert(all_b.end(), steps_kecra[r].begin(), steps_kecra[r].end());
   }
   std::cout << "all\t" << Mean(all_a) << "\t" << Mean(all_b) << "\n";
-  if (const char* show = std::getenv("KECRA_SHOW_TRIAL")) {  // a trial's dialogues and retrievals, for a closer look
-    const std::size_t i = static_cast<std::size_t>(std::atoi(show));
+  // KECRA_SHOW_TRIAL=3,17: those trials' dialogues and retrievals, for a closer look.
+  for (const std::string& item : Split(std::getenv("KECRA_SHOW_TRIAL") ? std::getenv("KECRA_SHOW_TRIAL") : "", ',')) {
+    const std::size_t i = static_cast<std::size_t>(std::atoi(item.c_str()));
+    if (i >= stream.size()) continue;
     for (const auto* r : {&no_kg.at(i), &kecra.at(i)}) {
       std::cout << "\n== " << r->mode << " " << r->label << "\n";
       for (const auto& turn : r->dialogue) std::cout << turn.speaker << ": " << turn.text << "\n";
