@@ -45,6 +45,13 @@ double Seconds(Work&& work) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// Mean of the values (0 for none).
+inline double Mean(const std::vector<double>& values) {
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  return values.empty() ? 0.0 : sum / static_cast<double>(values.size());
+}
+
 // Median of the values.
 inline double Median(std::vector<double> values) {
   std::sort(values.begin(), values.end());

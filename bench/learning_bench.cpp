@@ -1,7 +1,8 @@
 // Learning, measured (issue: long-term memory): one stream of trials of the Table 1 families whose
 // instructions use an ambiguous word with a hidden reading ("beside", "next to", "near"), run in
 // order in kecra (one fresh knowledge graph for the stream) and in no-kg. Each family appears
-// once per round, on its next instruction variant and a new layout. Prints both step curves, the
+// once per round, on another instruction variant and layout (variants rotate so that every round
+// mixes them alike). Prints both step curves, the
 // means per round, and checks that a kecra trial whose retrievals found nothing is identical to
 // its no-kg twin (the modes differ only where retrieval changed a prompt).
 // Usage: learning_bench [rounds (default 3)] [suite seed (default 2025)] [k] [floor] (retrieval; default: the memory's)
@@ -81,12 +82,6 @@ std::vector<std::string> Split(const std::string& text, char separator) {
   return out;
 }
 
-double Mean(const std::vector<double>& v) {
-  double sum = 0;
-  for (double x : v) sum += x;
-  return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
-}
-
 }  // namespace
 }  // namespace kecra::bench
 
@@ -104,11 +99,18 @@ int main(int argc, char** argv) {
   for (scenario::Category c : {scenario::Category::kSingleArm, scenario::Category::kCrossArm, scenario::Category::kLongHorizon}) {
     categories.push_back(scenario::LoadCategory(scenario::CategoryDir(c), *model));
   }
+  // Round r runs family number j (of the ambiguous ones) on variant (j + r) mod 5, with the
+  // layout of that trial index: each round mixes the variants alike, so the rounds are equally
+  // hard and a curve that falls shows what was learned, not easier wordings.
   std::vector<StreamTrial> stream;
   for (int round = 0; round < rounds; ++round) {
+    int j = 0;
     for (const auto& families : categories) {
-      for (std::size_t f = 0; f < families.size(); ++f) {
-        if (Ambiguous(families[f])) stream.push_back({&families, round * static_cast<int>(families.size()) + static_cast<int>(f)});
+      const int count = static_cast<int>(families.size());
+      for (int f = 0; f < count; ++f) {
+        if (!Ambiguous(families[static_cast<std::size_t>(f)])) continue;
+        const int variant = (j++ + round) % scenario::kVariantsPerFamily;
+        stream.push_back({&families, f + count * (variant + scenario::kVariantsPerFamily * (round / scenario::kVariantsPerFamily))});
       }
     }
   }

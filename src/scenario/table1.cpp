@@ -52,9 +52,9 @@ TrialSpec SelectTrial(const std::vector<Scenario>& category_families, int trial_
   TrialSpec t;
   t.trial_index = trial_index;
   t.family = static_cast<std::size_t>(trial_index % families);
-  t.variant = (trial_index / families) % 5;
+  t.variant = (trial_index / families) % kVariantsPerFamily;
   t.scenario = &category_families[t.family];
-  if (t.scenario->instructions.size() != 5) {
+  if (t.scenario->instructions.size() != static_cast<std::size_t>(kVariantsPerFamily)) {
     throw InputError(t.scenario->path.string() + ": family '" + t.scenario->name + "' has " +
                      std::to_string(t.scenario->instructions.size()) + " instructions; expected 5");
   }

@@ -239,7 +239,7 @@ TEST_F(RetrievalTest, EachOfTheThreePointsFindsThePlantedEpisodeAmongOneThousand
   ASSERT_FALSE(plan.hits.empty());
   EXPECT_EQ(plan.hits.front().key, planted_ + "/instruction");
   EXPECT_GT(plan.hits.front().similarity, 0.9);
-  EXPECT_LE(plan.hits.size(), 3u);
+  EXPECT_LE(plan.hits.size(), static_cast<std::size_t>(RetrievalOptions{}.k));
   EXPECT_NE(plan.examples.find("Example 1 (similarity"), std::string::npos) << plan.examples;
   EXPECT_NE(plan.examples.find("Tasks: "), std::string::npos) << plan.examples;
   EXPECT_NE(plan.examples.find("Poses: "), std::string::npos) << plan.examples;

@@ -47,7 +47,7 @@ MemoryScope ParseMemoryScope(std::string_view name);
 
 // How retrieval chooses what it shows.
 struct RetrievalOptions {
-  int k = 3;                // at most this many examples per retrieval
+  int k = 5;                // at most this many examples per retrieval
   double floor = 0.35;      // hits below this cosine similarity are dropped
   int max_corrections = 3;  // Plan Tasks: a past episode is mature with at most this many corrections
   // Throws InputError naming the field for k < 0 or > 50, a floor outside [-1, 1], max_corrections < 0.

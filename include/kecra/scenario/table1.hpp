@@ -32,6 +32,9 @@ struct TrialSpec {
   std::string label;            // e.g. "single_arm/red_on_blue/v2/t17"
 };
 
+// Instruction variants of every Table 1 family.
+inline constexpr int kVariantsPerFamily = 5;
+
 // Chooses a trial's family, variant and layout seed: family = index % F, variant =
 // (index / F) % 5, layout seed = SeedFor(suite_seed, "table1/<family name>/<index>"). With 20
 // families, 100 trials run every family on each of its five variants once, each on its own
