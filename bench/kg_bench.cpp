@@ -628,7 +628,8 @@ void RunSize(std::int64_t size, const Options& options, const std::vector<Query>
       MeasurePoint(queries, [&](const Query& q) { return memory.TaskCorrectionExamples(q.instruction, q.task_correction); });
   const PointSamples poses =
       MeasurePoint(queries, [&](const Query& q) { return memory.PoseCorrectionExamples(q.instruction, q.pose_correction); });
-  std::cout << "retrieval over " << queries.size() << " queries (default RetrievalOptions k=3 floor=0.55; median/p95/max of the "
+  std::cout << "retrieval over " << queries.size() << " queries (default RetrievalOptions k=" << memory::RetrievalOptions{}.k << " floor="
+            << memory::RetrievalOptions{}.floor << "; median/p95/max of the "
             << queries.size() - 1 << " warm queries, the first one cold apart):\n";
   PrintPoint("PlanExamples", plan, queries.size());
   PrintPoint("TaskCorrectionExamples", tasks, queries.size());
@@ -650,7 +651,7 @@ void RunSize(std::int64_t size, const Options& options, const std::vector<Query>
   const double raw_p = RawSearchMs(*graph, model, pose_vectors, "PoseFeedback", &hits_p);
   const double raw_f = RawSearchMs(*graph, model, pose_vectors, "ExecutionFailure", &hits_f);
   const double q = static_cast<double>(queries.size());
-  std::cout << "raw GraphStore::Search (k=3, floor 0.55, no filter, query pre-embedded), median ms: Instruction " << raw_i
+  std::cout << "raw GraphStore::Search (default k and floor, no filter, query pre-embedded), median ms: Instruction " << raw_i
             << " (" << hits_i / q << " hits), TaskFeedback " << raw_t << " (" << hits_t / q << "), PoseFeedback " << raw_p
             << " (" << hits_p / q << "), ExecutionFailure " << raw_f << " (" << hits_f / q << ")\n";
   std::cout << "raw GraphStore::Search with an accept-all filter (the sorted path retrieval takes), median ms: Instruction "

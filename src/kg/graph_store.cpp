@@ -1,5 +1,7 @@
 #include "kecra/kg/graph_store.hpp"
 
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -39,19 +41,6 @@ const std::vector<sqlite::Migration>& Migrations() {
       {2, "CREATE INDEX kg_edges_target ON kg_edges(target, kind);"},
   };
   return steps;
-}
-
-// The dot product of two float vectors of length n, summed in 8 lanes (so that the compiler can
-// vectorise it without reassociating one sum) and then added up.
-float Dot(const float* a, const float* b, std::size_t n) {
-  float lanes[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-  std::size_t i = 0;
-  for (; i + 8 <= n; i += 8) {
-    for (std::size_t l = 0; l < 8; ++l) lanes[l] += a[i + l] * b[i + l];
-  }
-  float sum = ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3])) + ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]));
-  for (; i < n; ++i) sum += a[i] * b[i];
-  return sum;
 }
 
 json ParseProperties(const std::string& text, const std::string& where) {
@@ -345,13 +334,15 @@ std::vector<Hit> GraphStore::Search(const SearchQuery& query) {
                      " values): search with the embedder the graph was built with");
   }
   const VectorIndex& index = IndexOf(query.kind);
-  const std::size_t dimension = query.vector.size();
-  const float* q = query.vector.data();
+  const auto rows = static_cast<Eigen::Index>(index.ids.size());
+  const auto dimension = static_cast<Eigen::Index>(query.vector.size());
+  // Every cosine at once: the stored unit vectors (one per column) times the query, vectorised by Eigen.
+  const Eigen::Map<const Eigen::MatrixXf> vectors(index.values.data(), dimension, rows);
+  const Eigen::Map<const Eigen::VectorXf> q(query.vector.data(), dimension);
+  const Eigen::VectorXf cosines = vectors.transpose() * q;
   std::vector<Hit> scored;
-  scored.reserve(index.ids.size());
-  for (std::size_t row = 0; row < index.ids.size(); ++row) {
-    const float dot = Dot(q, index.values.data() + row * dimension, dimension);
-    if (dot >= query.floor) scored.push_back({index.ids[row], static_cast<double>(dot)});
+  for (Eigen::Index row = 0; row < rows; ++row) {
+    if (cosines[row] >= query.floor) scored.push_back({index.ids[static_cast<std::size_t>(row)], static_cast<double>(cosines[row])});
   }
   const auto better = [](const Hit& a, const Hit& b) { return a.similarity != b.similarity ? a.similarity > b.similarity : a.node_id < b.node_id; };
   std::vector<Hit> out;
@@ -361,10 +352,16 @@ std::vector<Hit> GraphStore::Search(const SearchQuery& query) {
     scored.resize(keep);
     return scored;
   }
-  std::sort(scored.begin(), scored.end(), better);
-  for (const Hit& hit : scored) {
-    if (static_cast<int>(out.size()) >= query.k) break;
-    if (query.accept(hit.node_id)) out.push_back(hit);
+  // Best first, sorting only as far as the filter needs: the first 4k, then twice as many, ...
+  std::size_t sorted = 0;
+  for (std::size_t next = 0; next < scored.size() && static_cast<int>(out.size()) < query.k; ++next) {
+    if (next == sorted) {
+      const std::size_t until = std::min(scored.size(), std::max<std::size_t>(4 * static_cast<std::size_t>(query.k), 2 * sorted));
+      std::partial_sort(scored.begin() + static_cast<std::ptrdiff_t>(sorted), scored.begin() + static_cast<std::ptrdiff_t>(until),
+                        scored.end(), better);
+      sorted = until;
+    }
+    if (query.accept(scored[next].node_id)) out.push_back(scored[next]);
   }
   return out;
 }

@@ -273,10 +273,7 @@ agent::Retrieved EpisodeMemory::Corrections(const std::string& correction, const
     return std::make_pair(before.empty() ? std::optional<kg::Node>() : graph_.GetNode(before.front().source),
                           after.empty() ? std::optional<kg::Node>() : graph_.GetNode(after.front().target));
   };
-  const auto complete = [&](std::int64_t id) {
-    const auto [before, after] = lists(graph_.GetNode(id));
-    return before.has_value() && after.has_value();
-  };
+  const auto complete = [&](std::int64_t id) { return !graph_.EdgesTo(id).empty() && !graph_.EdgesFrom(id, "REVISED_TO").empty(); };
   agent::Retrieved out;
   int number = 0;
   for (const kg::Hit& hit : Find(correction, kinds, options_.k, options_.floor, complete)) {
