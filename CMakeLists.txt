@@ -37,6 +37,21 @@ execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" rev-parse --short HEAD
 if(NOT KECRA_GIT_REVISION)
   set(KECRA_GIT_REVISION "unknown")
 endif()
+# Re-configure when HEAD moves (a commit, a checkout), so that the revision every binary and
+# benchmark prints is the one it was built from, not the one of the first configure.
+execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" rev-parse --absolute-git-dir
+  OUTPUT_VARIABLE KECRA_GIT_DIR OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(KECRA_GIT_DIR AND EXISTS "${KECRA_GIT_DIR}/HEAD")
+  set(_kecra_git_watch "${KECRA_GIT_DIR}/HEAD")
+  execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" symbolic-ref -q HEAD
+    OUTPUT_VARIABLE _kecra_git_ref OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  foreach(file "${_kecra_git_ref}" packed-refs)
+    if(file AND EXISTS "${KECRA_GIT_DIR}/${file}")
+      list(APPEND _kecra_git_watch "${KECRA_GIT_DIR}/${file}")
+    endif()
+  endforeach()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_kecra_git_watch})
+endif()
 configure_file(include/kecra/core/build_info.hpp.in include/kecra/core/build_info.hpp @ONLY)
 
 add_subdirectory(src)
