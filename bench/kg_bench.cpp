@@ -616,7 +616,7 @@ void RunSize(std::int64_t size, const Options& options, const std::vector<Query>
     first = false;
   }
   std::cout << ")\n";
-  std::cout << "pages (4 KiB): " << PageUse(file, "kg_embeddings") << "; " << PageUse(file, "kg_nodes") << "\n";
+  std::cout << "pages: " << PageUse(file, "kg_embeddings") << "; " << PageUse(file, "kg_nodes") << "\n";
 
   // Retrieval on a freshly opened graph, as an agent run opens its file: the first query of each
   // point loads that point's vectors (the file itself is in the OS cache, just written).

@@ -80,7 +80,9 @@ std::int64_t FileBytes(const std::filesystem::path& path) {
 
 std::unique_ptr<GraphStore> GraphStore::Open(const std::filesystem::path& path, sqlite::Access access) {
   auto db = std::make_unique<sqlite::Database>(path, "knowledge graph", access);
-  if (access == sqlite::Access::kReadWrite) db->Exec("PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=ON");
+  // 16 KiB pages for a new file (an existing one keeps its own): a row of a 512-value vector
+  // (2 KB) then shares its page with six others instead of leaving half of a 4 KiB page unused.
+  if (access == sqlite::Access::kReadWrite) db->Exec("PRAGMA page_size=16384; PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=ON");
   const int before = db->Migrate(kMeta, Migrations());
   std::unique_ptr<GraphStore> store(new GraphStore(std::move(db)));
   store->opened_version_ = before;
