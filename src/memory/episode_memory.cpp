@@ -161,7 +161,7 @@ UnfoldedEpisode Unfold(const std::string& thread_id, const agent::AgentState& st
 }
 
 std::unique_ptr<EpisodeMemory> OpenMemory(const MemorySettings& settings, llm::Embedder& embedder) {
-  settings.retrieval.Validate();
+  settings.retrieval.Validate();  // before OpenGraph creates a file for options that will be refused
   return std::make_unique<EpisodeMemory>(OpenGraph(settings), embedder, settings.retrieval);
 }
 

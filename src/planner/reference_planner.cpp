@@ -87,7 +87,9 @@ struct Dice {
 // Everything learned in context: the current feedback overrides the examples'.
 struct Context {
   FeedbackKnowledge now;       // the operator feedback of this prompt
-  FeedbackKnowledge examples;  // feedback lines inside retrieved examples
+  // What the retrieved examples' feedback states in general: preferred readings and distances
+  // (the rest of it is about those examples' own scenes).
+  FeedbackKnowledge examples;
   std::map<std::string, std::string> example_readings;  // relation group -> relation in an example plan
   std::map<std::string, std::string> reading_source;    // relation group -> the example's instruction
   // The same for an example's move of the same object relative to the same reference, which
@@ -164,12 +166,13 @@ class Planner {
       const PromptExample* ex = r.example;
       FeedbackKnowledge own;
       ReadFeedback(lex_, ex->feedback, {}, "", PlanContext{}, own);
-      ReadFeedback(lex_, ex->feedback, {}, "", PlanContext{}, ctx_.examples);
       for (const auto& [group, relation] : own.preference) {
+        ctx_.examples.preference[group] = relation;
         if (group == "*") continue;
         ctx_.example_readings[group] = relation;
         ctx_.reading_source[group] = ex->instruction;
       }
+      for (const auto& [group, metres] : own.distance) ctx_.examples.distance[group] = metres;
       if (ex->tasks_json.empty()) continue;
       const InstructionParse ex_parse = ParseInstruction(lex_, ex->instruction, {});
       std::vector<TaskEntry> placements;
@@ -273,7 +276,7 @@ class Planner {
       return;
     }
     const RelationGroup* g = lex_.FindGroup(s.group);
-    if (!g) return;  // the relation came from a direction word or an example
+    if (!g) return;  // the relation came from a direction word, or from an example move without a relation word
     std::vector<std::string> readings;
     for (const std::string& r : g->readings) {
       const auto refused = [&](const FeedbackKnowledge& kb, const std::string& key) {
@@ -301,7 +304,9 @@ class Planner {
       return;
     }
     if (!s.relation.empty()) {  // adapted from an example: kept unless the operator refused it
-      if (std::count(readings.begin(), readings.end(), s.relation) > 0 || std::count(g->readings.begin(), g->readings.end(), s.relation) == 0) return;
+      const bool refused = std::count(g->readings.begin(), g->readings.end(), s.relation) > 0 &&
+                           std::count(readings.begin(), readings.end(), s.relation) == 0;
+      if (!refused) return;
       s.relation.clear();
     }
     if (auto it = ctx_.pair_readings.find(g->group + "|" + s.object + "|" + s.reference); it != ctx_.pair_readings.end()) {

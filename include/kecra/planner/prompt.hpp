@@ -35,7 +35,9 @@ struct EnvObject {
 struct PromptExample {
   std::string instruction;
   std::vector<std::string> feedback;
-  std::string before_json;  // a past correction's list before the feedback (tasks or poses), or empty
+  // A past correction's list before the feedback (tasks or poses), or empty. Read so that its
+  // (possibly multi-line) JSON is not taken for other keys; the planner learns from the list after.
+  std::string before_json;
   std::string tasks_json;  // {"tasks": [...]} or empty (after a correction: the list it led to)
   std::string poses_json;  // {"poses": [...]} or empty
 };
