@@ -19,7 +19,8 @@ set(KECRA_LAYER_agent "dialogue;graph;llm;perception;render;motion;vocab;sim")
 set(KECRA_LAYER_memory "agent;kg;llm;vocab;motion")
 set(KECRA_LAYER_operators "dialogue;graph;scenario;sim;vocab")
 set(KECRA_LAYER_harness "agent;memory;kg;operators;scenario;motion;llm;graph;planner;perception")
-set(KECRA_LAYER_cli "harness;agent;memory;kg;operators;planner;render;motion;scenario;perception;llm")
+set(KECRA_LAYER_runner "harness;memory;scenario;agent;llm;render;core")
+set(KECRA_LAYER_cli "runner;harness;agent;memory;kg;operators;planner;render;motion;scenario;perception;llm")
 set(KECRA_AGENT_MUST_NOT_REACH "scenario;operators;harness;planner")
 
 # The kecra components `target` links directly (kecra_options excluded), without the prefix.
@@ -37,7 +38,7 @@ function(_kecra_direct_components target out)
 endfunction()
 
 function(kecra_check_layers)
-  foreach(component core vocab graph llm kg sim motion dialogue scenario render perception planner agent memory operators harness cli)
+  foreach(component core vocab graph llm kg sim motion dialogue scenario render perception planner agent memory operators harness runner cli)
     if(NOT TARGET kecra_${component})
       continue()
     endif()

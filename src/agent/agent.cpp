@@ -5,6 +5,7 @@
 
 #include "kecra/core/error.hpp"
 #include "kecra/core/log.hpp"
+#include "kecra/core/stage_clock.hpp"
 #include "kecra/core/text.hpp"
 #include "kecra/llm/llm_error.hpp"
 #include "kecra/perception/description.hpp"
@@ -117,7 +118,10 @@ class KecraAgent::Nodes {
     request.temperature = config_.temperature;
     request.seed = config_.seed;
     request.response_format = llm::ResponseFormat::JsonObject();
-    const llm::ChatResponse response = parts_.chat->Complete(request);
+    const llm::ChatResponse response = [&] {
+      const StageTimer timer(Stage::kPlanner);
+      return parts_.chat->Complete(request);
+    }();
     state.llm_calls.push_back({node, messages, response.text, response.finish_reason, response.usage.prompt_tokens,
                                response.usage.completion_tokens, response.latency_s, response.from_cache});
     return response.text;
@@ -333,10 +337,15 @@ class KecraAgent::Nodes {
     return NodeResult::Goto(kGeneratePoses);
   }
 
+  // The prompt-only prompt's demonstrations section: none at all when there are none to show.
+  static std::string DemonstrationsSection(const std::string& demonstrations) {
+    return Trim(demonstrations).empty() ? std::string() : "## Demonstrations\n" + Trim(demonstrations) + "\n\n";
+  }
+
   NodeResult PromptOnly(AgentState& state, const json*) {
     const std::vector<llm::ChatMessage> messages = {
         {llm::Role::kSystem, prompts_.Template("prompt_only.system")},
-        {llm::Role::kUser, prompts_.Render("prompt_only.user", {{"demonstrations", config_.demonstrations.empty() ? "None." : config_.demonstrations},
+        {llm::Role::kUser, prompts_.Render("prompt_only.user", {{"demonstrations", DemonstrationsSection(config_.demonstrations)},
                                                                 {"environment", state.environment},
                                                                 {"instruction", state.instruction}})}};
     std::string answer;

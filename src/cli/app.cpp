@@ -15,6 +15,8 @@
 namespace kecra::cli {
 namespace {
 
+std::string command_line;
+
 std::string VersionText() {
   return std::string("kecra ") + build_info::kVersion + " (" + build_info::kGitRevision + ", " +
          build_info::kBuildType + ", GL " + render::GlBackendName() + ")\nMuJoCo " +
@@ -23,12 +25,17 @@ std::string VersionText() {
 
 }  // namespace
 
+const std::string& CommandLine() { return command_line; }
+
 int RunApp(int argc, char** argv) {
+  command_line.clear();
+  for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
   CLI::App app{"kecra: benchmark harness for the Knowledge-Enhanced Cobot Reasoning Assistant"};
   app.set_version_flag("--version", VersionText());
   app.require_subcommand(1);
   std::vector<std::pair<std::unique_ptr<Command>, CLI::App*>> commands;
-  for (auto make : {MakeRenderCommand, MakeExecCommand, MakeChatCommand, MakeTrialCommand, MakeLlmCommand, MakeKgCommand, MakePerceiveCommand}) {
+  for (auto make : {MakeRenderCommand, MakeExecCommand, MakeChatCommand, MakeTrialCommand, MakeLlmCommand, MakeKgCommand, MakePerceiveCommand,
+                    MakeRunCommand, MakeMergeCommand, MakeTableCommand, MakeCompareCommand, MakeTrialsCommand, MakeDemosCommand}) {
     std::unique_ptr<Command> command = make();
     CLI::App* node = command->Register(app);
     commands.emplace_back(std::move(command), node);

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <memory>
+#include <string>
 
 namespace kecra::cli {
 
@@ -23,5 +24,14 @@ std::unique_ptr<Command> MakeTrialCommand();
 std::unique_ptr<Command> MakePerceiveCommand();
 std::unique_ptr<Command> MakeLlmCommand();
 std::unique_ptr<Command> MakeKgCommand();
+std::unique_ptr<Command> MakeRunCommand();
+std::unique_ptr<Command> MakeMergeCommand();
+std::unique_ptr<Command> MakeTableCommand();
+std::unique_ptr<Command> MakeCompareCommand();
+std::unique_ptr<Command> MakeTrialsCommand();
+std::unique_ptr<Command> MakeDemosCommand();
+
+// The command line kecra was started with (its words joined by spaces), for records.
+const std::string& CommandLine();
 
 }  // namespace kecra::cli

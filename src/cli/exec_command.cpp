@@ -6,10 +6,10 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "video.hpp"
 #include "kecra/core/error.hpp"
 #include "kecra/harness/cell.hpp"
 #include "kecra/motion/executor.hpp"
+#include "kecra/render/video.hpp"
 #include "kecra/scenario/predicates.hpp"
 #include "kecra/scenario/scenario.hpp"
 
@@ -52,9 +52,11 @@ class ExecCommand final : public Command {
     state.StepFor(0.3);  // let the cubes settle
 
     motion::ExecutorOptions options;
-    std::unique_ptr<Recorder> recorder;
+    std::unique_ptr<render::Renderer> renderer;
+    std::unique_ptr<render::VideoRecorder> recorder;
     if (!video_.empty()) {
-      recorder = std::make_unique<Recorder>(scene, video_, s.width, s.height, fps_);
+      renderer = render::Renderer::Create(scene, {s.width, s.height});
+      recorder = std::make_unique<render::VideoRecorder>(*renderer, video_, fps_);
       options.frame_interval = 1.0 / fps_;
       options.on_frame = [&recorder](const sim::SceneState& st) { recorder->Record(st); };
     }
@@ -74,7 +76,7 @@ class ExecCommand final : public Command {
     }
     std::cout << "verdict: " << (goal.all_hold && report.ok() ? "goal met" : "goal not met") << " (wall "
               << report.wall_seconds << " s, simulated " << report.sim_seconds << " s)\n";
-    if (recorder) std::cout << "video: " << recorder->count() << " frames to " << recorder->destination() << "\n";
+    if (recorder) std::cout << "video: " << recorder->count() << " frames to " << recorder->destination().string() << "\n";
     return goal.all_hold && report.ok() ? 0 : 1;
   }
 

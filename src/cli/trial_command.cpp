@@ -8,13 +8,16 @@
 #include "kecra/core/stable_hash.hpp"
 #include "kecra/core/text.hpp"
 #include "kecra/core/units.hpp"
+#include "kecra/harness/demonstrations.hpp"
 #include "kecra/harness/trial.hpp"
+#include "kecra/render/video.hpp"
 #include "kecra/scenario/table1.hpp"
 #include "session_options.hpp"
-#include "video.hpp"
 
 namespace kecra::cli {
 namespace {
+
+namespace fs = std::filesystem;
 
 void PrintTurn(const harness::DialogueTurn& turn) {
   std::cout << (turn.speaker == "world" ? "  " : "") << turn.speaker << ": " << turn.text << "\n";
@@ -65,9 +68,14 @@ class TrialCommand final : public Command {
     }
     const scenario::Scenario& s = *request.spec.scenario;
     harness::CellOptions& cell = session.cell;
-    std::unique_ptr<Recorder> recorder;
+    if (cell.mode == agent::AgentMode::kPromptOnly && fs::is_regular_file(harness::DefaultDemonstrationsPath()) && s.category) {
+      // As in the Table 1 suite: demonstrations of the same category, never of the trial's own family.
+      cell.demonstrations = harness::DemonstrationsFor(harness::LoadDemonstrations(harness::DefaultDemonstrationsPath()),
+                                                       scenario::CategoryName(*s.category), s.name);
+    }
+    std::unique_ptr<render::VideoRecorder> recorder;
     if (!video_.empty()) {
-      recorder = std::make_unique<Recorder>(bench->scene(), video_, s.width, s.height, 30.0);
+      recorder = std::make_unique<render::VideoRecorder>(bench->RendererFor(s.width, s.height), video_, 30.0);
       cell.executor.on_frame = [&recorder](const sim::SceneState& state) { recorder->Record(state); };
     }
     std::cout << "trial " << request.spec.label << " (" << s.path.string() << "), mode " << options_.mode << ", "
@@ -96,7 +104,7 @@ class TrialCommand final : public Command {
       for (const auto& hit : retrieval.hits) std::cout << "; " << Fixed(hit.similarity, 2) << " \"" << hit.text << "\"";
       std::cout << "\n";
     }
-    if (recorder) std::cout << "video: " << recorder->count() << " frames to " << recorder->destination() << "\n";
+    if (recorder) std::cout << "video: " << recorder->count() << " frames to " << recorder->destination().string() << "\n";
     return r.status == harness::TrialStatus::kSuccess ? 0 : 1;
   }
 

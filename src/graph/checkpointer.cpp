@@ -3,6 +3,7 @@
 #include "kecra/core/enum_names.hpp"
 #include "kecra/core/error.hpp"
 #include "kecra/core/sqlite.hpp"
+#include "kecra/core/stage_clock.hpp"
 
 namespace kecra::graph {
 namespace {
@@ -102,6 +103,7 @@ Checkpointer::Checkpointer(const std::filesystem::path& path) : path_(path) {
 Checkpointer::~Checkpointer() = default;
 
 std::int64_t Checkpointer::Append(const NewCheckpoint& checkpoint) {
+  const StageTimer timer(Stage::kDatabase);
   if (checkpoint.thread_id.empty()) throw InputError("a checkpoint needs a thread id");
   if (checkpoint.node.empty()) {
     throw InputError("a checkpoint of thread '" + checkpoint.thread_id + "' needs a node name");

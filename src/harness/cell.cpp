@@ -42,12 +42,14 @@ Workbench::Workbench(std::unique_ptr<sim::SceneModel> scene, std::unique_ptr<Cha
       perceiver_(perception::Perceiver::CreateDefault()),
       prompts_(agent::PromptLibrary::LoadDefault()) {
   if (!scene_ || !chat_) throw InputError("a workbench needs a scene model and a chat backend");
-  const fs::path demonstrations = AssetPath("prompts/demonstrations.txt");
-  if (fs::exists(demonstrations)) {
-    std::ifstream file(demonstrations);
-    demonstrations_.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
-  }
 }
+
+void Workbench::UseChat(std::unique_ptr<ChatBackend> chat) {
+  if (!chat) throw InputError("a workbench needs a chat backend");
+  chat_ = std::move(chat);
+}
+
+void Workbench::UseCheckpoints(const fs::path& checkpoints) { checkpoints_ = std::make_unique<graph::Checkpointer>(checkpoints); }
 
 Workbench::~Workbench() = default;
 
@@ -90,7 +92,7 @@ Cell::Cell(Workbench& bench, const scenario::Scenario& s, std::uint64_t layout_s
     steps_.Observe(state);
     if (also) also(state);
   };
-  config.demonstrations = bench.demonstrations();
+  config.demonstrations = options.demonstrations;
   agent_ = std::make_unique<agent::KecraAgent>(std::move(parts), config, bench.prompts());
 }
 

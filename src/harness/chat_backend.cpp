@@ -33,6 +33,10 @@ std::unique_ptr<llm::Embedder> MakeEmbedder(const LlmSettings& s) {
 
 }  // namespace
 
+std::string ModelNameOf(const LlmSettings& s) {
+  return s.backend == "openai" ? (s.model.empty() ? kDefaultOpenAiModel : s.model) : planner::kReferencePlannerModel;
+}
+
 std::unique_ptr<ChatBackend> ChatBackend::Open(const LlmSettings& s) {
   if (s.backend != "reference" && s.backend != "openai") {
     throw InputError("unknown --llm '" + s.backend + "'; use reference or openai");
@@ -41,7 +45,7 @@ std::unique_ptr<ChatBackend> ChatBackend::Open(const LlmSettings& s) {
   if (replay && s.cache_path.empty()) throw InputError("--cache-mode replay needs --cache FILE");
   std::unique_ptr<ChatBackend> out(new ChatBackend());
   out->seed_ = s.seed;
-  out->model_name_ = s.backend == "openai" ? (s.model.empty() ? kDefaultOpenAiModel : s.model) : planner::kReferencePlannerModel;
+  out->model_name_ = ModelNameOf(s);
   std::unique_ptr<llm::ChatModel> backend = replay ? nullptr : MakeBackend(s);
   std::unique_ptr<llm::Embedder> embedder = MakeEmbedder(s);
   if (s.cache_path.empty() || s.backend == "reference") {

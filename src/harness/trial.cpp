@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "kecra/core/error.hpp"
+#include "kecra/core/stage_clock.hpp"
 #include "kecra/core/text.hpp"
 #include "kecra/operators/scripted_operator.hpp"
 
@@ -91,6 +92,7 @@ Judgement JudgeEpisode(Cell& cell, const agent::EpisodeResult& episode) {
 
 TrialResult RunTrial(Workbench& bench, const TrialRequest& request, const CellOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  const StageSeconds stages_before = ThreadStageSeconds();
   const scenario::TrialSpec& spec = request.spec;
   if (spec.scenario == nullptr) throw InputError("RunTrial: the trial spec names no scenario");
   TrialResult result;
@@ -115,6 +117,7 @@ TrialResult RunTrial(Workbench& bench, const TrialRequest& request, const CellOp
     if (!resume) op.Say("operator", spec.instruction);
     const agent::EpisodeResult episode = resume ? cell.agent().ResumeThread(result.thread_id, op)
                                                 : cell.agent().RunEpisode(result.thread_id, spec.instruction, op);
+    result.episode = episode.state;  // kept even when judging throws (memory has remembered it)
     Judgement judgement = JudgeEpisode(cell, episode);
     result.status = judgement.status;
     result.detail = std::move(judgement.detail);
@@ -140,6 +143,13 @@ TrialResult RunTrial(Workbench& bench, const TrialRequest& request, const CellOp
     result.status = TrialStatus::kCrash;
     result.detail = "an exception that is not a std::exception";
   }
+  const StageSeconds stages = ThreadStageSeconds() - stages_before;
+  result.timings.physics_s = stages[Stage::kPhysics];
+  result.timings.rendering_s = stages[Stage::kRendering];
+  result.timings.perception_s = stages[Stage::kPerception];
+  result.timings.planner_s = stages[Stage::kPlanner];
+  result.timings.memory_s = stages[Stage::kMemory];
+  result.timings.database_s = stages[Stage::kDatabase];
   result.timings.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

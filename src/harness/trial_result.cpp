@@ -15,7 +15,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ObjectCheck, query, detected, correct, positi
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(PerceptionCheck, true_positives, false_positives, false_negatives, mean_position_error_m,
                                    max_position_error_m, objects)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(DialogueTurn, speaker, text)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrialTimings, total_s, llm_s, execution_wall_s, sim_s)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrialTimings, total_s, llm_s, execution_wall_s, sim_s, physics_s, rendering_s, perception_s,
+                                   planner_s, memory_s, database_s)
 
 void to_json(json& j, const TrialResult& r) {
   j = {{"label", r.label},
@@ -42,7 +43,8 @@ void to_json(json& j, const TrialResult& r) {
        {"verdicts", r.verdicts},
        {"perception", r.perception},
        {"dialogue", r.dialogue},
-       {"retrievals", r.retrievals}};
+       {"retrievals", r.retrievals},
+       {"episode", r.episode ? json(*r.episode) : json(nullptr)}};
 }
 
 void from_json(const json& j, TrialResult& r) {
@@ -75,6 +77,8 @@ void from_json(const json& j, TrialResult& r) {
     r.perception = j.at("perception").get<PerceptionCheck>();
     r.dialogue = j.at("dialogue").get<std::vector<DialogueTurn>>();
     r.retrievals = j.at("retrievals").get<std::vector<agent::RetrievalRecord>>();
+    r.episode.reset();
+    if (const auto it = j.find("episode"); it != j.end() && !it->is_null()) r.episode = it->get<agent::AgentState>();
   } catch (const json::exception& e) {
     throw Error(std::string("not a trial record: ") + e.what());
   }

@@ -6,6 +6,7 @@
 
 #include "kecra/core/error.hpp"
 #include "kecra/core/sha256.hpp"
+#include "kecra/core/stage_clock.hpp"
 #include "kecra/core/text.hpp"
 #include "kecra/core/units.hpp"
 
@@ -209,6 +210,7 @@ std::string EpisodeMemory::Store(const std::string& thread_id, const agent::Agen
 }
 
 void EpisodeMemory::Remember(const std::string& thread_id, const agent::AgentState& state) {
+  const StageTimer timer(Stage::kMemory);
   if (graph_.read_only()) return;  // frozen: read, never written
   Store(thread_id, state);
 }
@@ -236,6 +238,7 @@ std::vector<kg::Hit> EpisodeMemory::Search(const std::string& text, const std::s
 }
 
 agent::Retrieved EpisodeMemory::PlanExamples(const std::string& instruction, const std::string&) {
+  const StageTimer timer(Stage::kMemory);
   const auto mature = [&](std::int64_t id) {
     const kg::Node n = graph_.GetNode(id);
     return n.properties.value("outcome", "") == "approved" && n.properties.value("corrections", 0) <= options_.max_corrections &&
@@ -266,6 +269,7 @@ agent::Retrieved EpisodeMemory::PlanExamples(const std::string& instruction, con
 }
 
 agent::Retrieved EpisodeMemory::Corrections(const std::string& correction, const std::vector<std::string>& kinds, const char* label) {
+  const StageTimer timer(Stage::kMemory);
   // A correction is shown with the list it corrected and the list it led to; one without both is no example.
   const auto lists = [&](const kg::Node& n) {
     const auto before = graph_.EdgesTo(n.id);

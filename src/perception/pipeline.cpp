@@ -6,6 +6,7 @@
 
 #include "kecra/core/error.hpp"
 #include "kecra/core/log.hpp"
+#include "kecra/core/stage_clock.hpp"
 #include "kecra/core/units.hpp"
 
 namespace kecra::perception {
@@ -47,6 +48,7 @@ Perceiver::Perceiver(std::unique_ptr<TextEncoder> text_encoder, std::unique_ptr<
 }
 
 PerceptionResult Perceiver::Perceive(const render::Frame& frame, const std::vector<std::string>& queries) const {
+  const StageTimer timer(Stage::kPerception);
   PerceptionResult result;
   result.mode = PerceptionMode::kRenderedRgbd;
   result.queries = NormaliseQueries(queries);

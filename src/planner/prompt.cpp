@@ -191,14 +191,18 @@ std::vector<PromptExample> ParseExamples(std::string_view text) {
 PromptView ReadPrompt(const llm::ChatRequest& request) {
   PromptView view;
   bool first_user = true;
+  bool poses_answer = false;  // the system prompt asks for a {"poses": ...} answer
   for (const llm::ChatMessage& m : request.messages) {
-    if (m.role == llm::Role::kSystem) continue;
+    if (m.role == llm::Role::kSystem) {
+      poses_answer = poses_answer || m.content.find("{\"poses\"") != std::string::npos;
+      continue;
+    }
     if (m.role != llm::Role::kUser) continue;
     const auto sections = Sections(m.content);
     if (first_user) {
       first_user = false;
       if (sections.count("approved tasks")) view.kind = PromptKind::kGeneratePoses;
-      else if (sections.count("demonstrations")) view.kind = PromptKind::kPromptOnly;
+      else if (sections.count("demonstrations") || (poses_answer && sections.count("instruction"))) view.kind = PromptKind::kPromptOnly;
       else if (sections.count("instruction")) view.kind = PromptKind::kPlanTasks;
       const auto get = [&](const char* name) {
         const auto it = sections.find(name);

@@ -915,7 +915,7 @@ llm::ChatResponse ReferencePlanner::Complete(const llm::ChatRequest& request) {
 }
 
 std::string ReferencePlanner::Describe() const {
-  return std::string(kReferencePlannerModel) + "(seed " + std::to_string(options_.seed) + ", lexicon " +
+  return std::string("reference planner (") + kReferencePlannerModel + ", seed " + std::to_string(options_.seed) + ", lexicon " +
          (options_.lexicon.empty() ? std::string("assets/planner/lexicon.yaml") : options_.lexicon.string()) + ")";
 }
 

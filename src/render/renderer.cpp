@@ -9,6 +9,7 @@
 
 #include "gl_context.hpp"
 #include "kecra/core/error.hpp"
+#include "kecra/core/stage_clock.hpp"
 
 namespace kecra::render {
 namespace {
@@ -140,6 +141,7 @@ CameraModel Renderer::Camera(const sim::SceneState& state) const {
 }
 
 Frame Renderer::Render(const sim::SceneState& state, Channels channels) {
+  const StageTimer timer(Stage::kRendering);
   Impl& r = *impl_;
   const int w = options_.width, h = options_.height;
   const mjrRect viewport{0, 0, w, h};

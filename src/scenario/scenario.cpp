@@ -19,6 +19,7 @@
 #include "kecra/core/stable_hash.hpp"
 #include "kecra/core/text.hpp"
 #include "kecra/core/units.hpp"
+#include "kecra/core/yaml_reader.hpp"
 #include "kecra/scenario/table1.hpp"
 
 namespace kecra::scenario {
@@ -31,22 +32,6 @@ std::string Display(const std::string& body_name) {
   std::string out = body_name;
   std::replace(out.begin(), out.end(), '_', ' ');
   return out;
-}
-
-// What a YAML node is, for messages: its text if scalar, else its kind.
-std::string Shown(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Scalar:
-      return "'" + node.Scalar() + "'";
-    case YAML::NodeType::Sequence:
-      return "a list";
-    case YAML::NodeType::Map:
-      return "a map";
-    case YAML::NodeType::Null:
-      return "nothing (null)";
-    default:
-      return "an undefined value";
-  }
 }
 
 // Table top rectangle from the model (the table is a box geom of the world body), m.
@@ -62,110 +47,18 @@ TableRect TableOf(const sim::SceneModel& scene) {
   return {pos[0] - size[0], pos[0] + size[0], pos[1] - size[1], pos[1] + size[1]};
 }
 
-// The strict reader of one scenario file: every failure names FILE:LINE:COLUMN.
-class Reader {
+// The strict reader of one scenario file (every failure names FILE:LINE:COLUMN), with the
+// scenario's own kinds of value.
+class Reader : public YamlReader {
  public:
-  explicit Reader(std::filesystem::path path) : path_(std::move(path)) {}
-
-  const std::filesystem::path& path() const { return path_; }
-
-  // Reads and parses the file; YAML syntax errors become InputErrors with their position.
-  YAML::Node Parse() const {
-    std::ifstream in(path_);
-    if (!in) {
-      throw InputError(path_.string() + ": cannot open the scenario file; expected a readable YAML file");
-    }
-    std::stringstream text;
-    text << in.rdbuf();
-    YAML::Node root;
-    try {
-      root = YAML::Load(text.str());
-    } catch (const YAML::ParserException& e) {
-      throw InputError(path_.string() + ":" + std::to_string(e.mark.line + 1) + ":" +
-                       std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg +
-                       "; expected well-formed YAML");
-    }
-    if (!root.IsMap()) {
-      throw InputError(path_.string() + ":1:1: the scenario is " + Shown(root) +
-                       "; expected a map with keys name, description, scene, goal, ...");
-    }
-    return root;
-  }
-
-  [[noreturn]] void Fail(const YAML::Node& at, const std::string& what, const std::string& expected) const {
-    const YAML::Mark mark = at.Mark();
-    std::ostringstream out;
-    out << path_.string() << ':' << std::max(mark.line, 0) + 1 << ':' << std::max(mark.column, 0) + 1 << ": "
-        << what << "; expected " << expected;
-    throw InputError(out.str());
-  }
-
-  // Checks that `map` is a map whose keys are all in `allowed`, without duplicates.
-  void CheckKeys(const YAML::Node& map, const std::string& context, const std::vector<std::string>& allowed) const {
-    if (!map.IsMap()) Fail(map, context + " is " + Shown(map), "a map with keys " + Join(allowed));
-    std::set<std::string> seen;
-    for (const auto& kv : map) {
-      if (!kv.first.IsScalar()) Fail(kv.first, "a key of " + context + " is " + Shown(kv.first), "a plain key");
-      const std::string key = kv.first.Scalar();
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        Fail(kv.first, "unknown key '" + key + "' in " + context, "one of " + Join(allowed));
-      }
-      if (!seen.insert(key).second) Fail(kv.first, "duplicate key '" + key + "' in " + context, "each key once");
-    }
-  }
-
-  // The value under a required key.
-  YAML::Node Required(const YAML::Node& map, const std::string& key, const std::string& context,
-                      const std::string& expected) const {
-    YAML::Node value = map[key];
-    if (!value.IsDefined()) Fail(map, "missing required key '" + key + "' in " + context, expected);
-    return value;
-  }
-
-  std::string String(const YAML::Node& node, const std::string& context) const {
-    if (!node.IsScalar()) Fail(node, context + " is " + Shown(node), "a string");
-    return node.Scalar();
-  }
-
-  double Number(const YAML::Node& node, const std::string& context) const {
-    if (!node.IsScalar()) Fail(node, context + " is " + Shown(node), "a number");
-    const std::string& text = node.Scalar();
-    char* end = nullptr;
-    errno = 0;
-    const double value = std::strtod(text.c_str(), &end);
-    if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value)) {
-      Fail(node, context + " is '" + text + "', not a number", "a finite number");
-    }
-    return value;
-  }
-
-  double NonNegative(const YAML::Node& node, const std::string& context) const {
-    const double value = Number(node, context);
-    if (value < 0) Fail(node, context + " is negative (" + node.Scalar() + ")", "a number >= 0");
-    return value;
-  }
-
-  long Integer(const YAML::Node& node, const std::string& context, long min, long max) const {
-    if (!node.IsScalar()) Fail(node, context + " is " + Shown(node), "an integer");
-    const std::string& text = node.Scalar();
-    char* end = nullptr;
-    errno = 0;
-    const long value = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE) {
-      Fail(node, context + " is '" + text + "', not an integer", "an integer");
-    }
-    if (value < min || value > max) {
-      Fail(node, context + " is " + text + ", out of range",
-           "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
-    }
-    return value;
-  }
+  explicit Reader(std::filesystem::path path)
+      : YamlReader(std::move(path), "scenario", "name, description, scene, goal, ...") {}
 
   // A list of 2 numbers [x, y] (when allow_2d) or 3 numbers [x, y, z]; z is NaN when absent.
   Vec3 Point(const YAML::Node& node, const std::string& context, bool allow_2d) const {
     const std::string expected = allow_2d ? "a list [x, y] or [x, y, z] of numbers (m)" : "a list [x, y, z] of numbers (m)";
     if (!node.IsSequence() || node.size() > 3 || node.size() < (allow_2d ? 2u : 3u)) {
-      Fail(node, context + " is " + (node.IsSequence() ? "a list of " + std::to_string(node.size()) + " values" : Shown(node)), expected);
+      Fail(node, context + " is " + (node.IsSequence() ? "a list of " + std::to_string(node.size()) + " values" : ShownYaml(node)), expected);
     }
     Vec3 p(0, 0, std::nan(""));
     for (std::size_t i = 0; i < node.size(); ++i) p[static_cast<int>(i)] = Number(node[i], context + "[" + std::to_string(i) + "]");
@@ -174,7 +67,7 @@ class Reader {
 
   // A list [lo, hi] of numbers with lo <= hi.
   std::pair<double, double> Range(const YAML::Node& node, const std::string& context) const {
-    if (!node.IsSequence() || node.size() != 2) Fail(node, context + " is " + Shown(node), "a list [min, max] of numbers (m)");
+    if (!node.IsSequence() || node.size() != 2) Fail(node, context + " is " + ShownYaml(node), "a list [min, max] of numbers (m)");
     const double lo = Number(node[0], context + "[0]");
     const double hi = Number(node[1], context + "[1]");
     if (lo > hi) Fail(node, context + " has min " + node[0].Scalar() + " > max " + node[1].Scalar(), "min <= max");
@@ -192,9 +85,6 @@ class Reader {
     }
     return *index;
   }
-
- private:
-  std::filesystem::path path_;
 };
 
 std::filesystem::path ModelPathFrom(const Reader& reader, const YAML::Node& root) {
@@ -218,11 +108,11 @@ std::filesystem::path ModelPathFrom(const Reader& reader, const YAML::Node& root
 // Side constraints: a list of [object, object] pairs.
 void ParseSides(const Reader& r, const YAML::Node& node, const std::string& context, bool same,
                 const sim::SceneModel& scene, std::vector<SideConstraint>& out) {
-  if (!node.IsSequence()) r.Fail(node, context + " is " + Shown(node), "a list of [object, object] pairs");
+  if (!node.IsSequence()) r.Fail(node, context + " is " + ShownYaml(node), "a list of [object, object] pairs");
   for (std::size_t i = 0; i < node.size(); ++i) {
     const YAML::Node pair = node[i];
     const std::string where = context + "[" + std::to_string(i) + "]";
-    if (!pair.IsSequence() || pair.size() != 2) r.Fail(pair, where + " is " + Shown(pair), "a pair [object, object]");
+    if (!pair.IsSequence() || pair.size() != 2) r.Fail(pair, where + " is " + ShownYaml(pair), "a pair [object, object]");
     const std::string a = scene.objects()[r.Object(pair[0], where, scene)].name;
     const std::string b = scene.objects()[r.Object(pair[1], where, scene)].name;
     if (a == b) r.Fail(pair, where + " pairs " + Display(a) + " with itself", "two different objects");
@@ -260,7 +150,7 @@ Randomization ParseRandomization(const Reader& r, const YAML::Node& node, const 
   if (node["min_separation"]) out.min_separation = r.NonNegative(node["min_separation"], "scene.randomize.min_separation");
   if (node["max_tries"]) out.max_tries = static_cast<int>(r.Integer(node["max_tries"], "scene.randomize.max_tries", 1, 1000000));
   if (const YAML::Node zones = node["zones"]) {
-    if (!zones.IsMap() || zones.size() == 0) r.Fail(zones, "scene.randomize.zones is " + Shown(zones), "a map of zone name -> {x: [min, max], y: [min, max]}");
+    if (!zones.IsMap() || zones.size() == 0) r.Fail(zones, "scene.randomize.zones is " + ShownYaml(zones), "a map of zone name -> {x: [min, max], y: [min, max]}");
     out.zones.clear();
     for (const auto& kv : zones) {
       const std::string name = r.String(kv.first, "a zone name");
@@ -285,7 +175,7 @@ Predicate ParsePredicate(const Reader& r, const YAML::Node& item, int index, con
                          const std::string& list_name = "goal") {
   const std::string where = list_name + "[" + std::to_string(index) + "]";
   if (!item.IsMap() || item.size() != 1) {
-    r.Fail(item, where + " is " + (item.IsMap() ? "a map of " + std::to_string(item.size()) + " keys" : Shown(item)),
+    r.Fail(item, where + " is " + (item.IsMap() ? "a map of " + std::to_string(item.size()) + " keys" : ShownYaml(item)),
            "a one-key map such as '- on_top: {object: red_cube, reference: blue_cube}' with the key one of " + NameList(kPredicateKindNames, ", "));
   }
   const auto kv = *item.begin();
@@ -343,7 +233,7 @@ Predicate ParsePredicate(const Reader& r, const YAML::Node& item, int index, con
     p.kind = PredicateKind::kStacked;
     const YAML::Node list = r.Required(body, "objects", context, "objects: [bottom, ..., top]");
     if (!list.IsSequence() || list.size() < 2) {
-      r.Fail(list, context + ".objects is " + Shown(list) + (list.IsSequence() ? " of " + std::to_string(list.size()) : ""),
+      r.Fail(list, context + ".objects is " + ShownYaml(list) + (list.IsSequence() ? " of " + std::to_string(list.size()) : ""),
              "a list of at least two objects, bottom first");
     }
     for (std::size_t i = 0; i < list.size(); ++i) {
@@ -376,7 +266,7 @@ Predicate ParsePredicate(const Reader& r, const YAML::Node& item, int index, con
 Perturbation ParsePerturbation(const Reader& r, const YAML::Node& item, int index, const sim::SceneModel& scene) {
   const std::string where = "perturbations[" + std::to_string(index) + "]";
   if (!item.IsMap() || item.size() != 1) {
-    r.Fail(item, where + " is " + Shown(item), "a one-key map such as '- slip: {object: red_cube, during_pose: 3}'");
+    r.Fail(item, where + " is " + ShownYaml(item), "a one-key map such as '- slip: {object: red_cube, during_pose: 3}'");
   }
   const auto kv = *item.begin();
   const std::string kind = r.String(kv.first, where);
@@ -754,7 +644,7 @@ Scenario LoadScenario(const std::filesystem::path& path, const sim::SceneModel& 
       if (cam["height"]) s.height = static_cast<int>(r.Integer(cam["height"], "scene.camera.height", 16, 8192));
     }
     if (const YAML::Node objects = sc["objects"]; objects && !objects.IsNull()) {
-      if (!objects.IsMap()) r.Fail(objects, "scene.objects is " + Shown(objects), "a map of object name -> {position: [x, y], yaw: rad}");
+      if (!objects.IsMap()) r.Fail(objects, "scene.objects is " + ShownYaml(objects), "a map of object name -> {position: [x, y], yaw: rad}");
       const TableRect table = TableOf(scene);
       for (const auto& kv : objects) {
         const int index = r.Object(kv.first, "scene.objects", scene);
@@ -784,11 +674,11 @@ Scenario LoadScenario(const std::filesystem::path& path, const sim::SceneModel& 
   }
 
   const YAML::Node goal = r.Required(root, "goal", "the scenario", "goal: a list of predicates");
-  if (!goal.IsSequence() || goal.size() == 0) r.Fail(goal, "goal is " + Shown(goal), "a non-empty list of predicates");
+  if (!goal.IsSequence() || goal.size() == 0) r.Fail(goal, "goal is " + ShownYaml(goal), "a non-empty list of predicates");
   for (std::size_t i = 0; i < goal.size(); ++i) s.goal.push_back(ParsePredicate(r, goal[i], static_cast<int>(i), scene));
 
   if (const YAML::Node perts = root["perturbations"]; perts && !perts.IsNull()) {
-    if (!perts.IsSequence()) r.Fail(perts, "perturbations is " + Shown(perts), "a list of perturbations");
+    if (!perts.IsSequence()) r.Fail(perts, "perturbations is " + ShownYaml(perts), "a list of perturbations");
     for (std::size_t i = 0; i < perts.size(); ++i) {
       s.perturbations.push_back(ParsePerturbation(r, perts[i], static_cast<int>(i), scene));
     }
@@ -807,7 +697,7 @@ Scenario LoadScenario(const std::filesystem::path& path, const sim::SceneModel& 
   const std::vector<Placement> layout = DefaultLayout(s, scene);
   if (const YAML::Node list = root["instructions"]) {
     if (!list.IsSequence() || list.size() != 5) {
-      r.Fail(list, "instructions is " + (list.IsSequence() ? "a list of " + std::to_string(list.size()) + " variants" : Shown(list)),
+      r.Fail(list, "instructions is " + (list.IsSequence() ? "a list of " + std::to_string(list.size()) + " variants" : ShownYaml(list)),
              "a list of exactly 5 linguistic variants of the instruction");
     }
     for (std::size_t i = 0; i < list.size(); ++i) {
@@ -830,7 +720,7 @@ Scenario LoadScenario(const std::filesystem::path& path, const sim::SceneModel& 
   std::vector<Predicate> all_moves = s.goal;
   if (const YAML::Node steps = root["steps"]; steps && !steps.IsNull()) {
     if (!steps.IsSequence() || steps.size() < 2) {
-      r.Fail(steps, "steps is " + Shown(steps) + (steps.IsSequence() ? " of " + std::to_string(steps.size()) : ""),
+      r.Fail(steps, "steps is " + ShownYaml(steps) + (steps.IsSequence() ? " of " + std::to_string(steps.size()) : ""),
              "a list of at least two predicates, one per step, in order");
     }
     for (std::size_t i = 0; i < steps.size(); ++i) {

@@ -7,6 +7,7 @@
 
 #include "kecra/core/error.hpp"
 #include "kecra/core/paths.hpp"
+#include "kecra/core/stage_clock.hpp"
 #include "kecra/core/units.hpp"
 #include "kecra/sim/mujoco_handlers.hpp"
 
@@ -256,6 +257,7 @@ void SceneState::ApplyArmControl(ArmSide side) {
 }
 
 void SceneState::Step(int steps) {
+  const StageTimer timer(Stage::kPhysics);
   const mjModel* m = model_.mj();
   for (int s = 0; s < steps; ++s) {
     std::array<int, kDivergenceWarnings.size()> before{};

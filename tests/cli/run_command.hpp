@@ -15,9 +15,11 @@ struct CommandResult {
 };
 
 // Runs `kecra <arguments>` (arguments are passed to the shell as written); `input_file` is its
-// standard input (default: nothing).
-inline CommandResult RunKecra(const std::string& arguments, const std::string& input_file = "/dev/null") {
-  const std::string command = std::string(KECRA_BINARY) + " " + arguments + " 2>&1 <" + input_file;
+// standard input (default: nothing); `directory` its working directory (default: this one's).
+inline CommandResult RunKecra(const std::string& arguments, const std::string& input_file = "/dev/null",
+                              const std::string& directory = "") {
+  const std::string command = (directory.empty() ? "" : "cd '" + directory + "' && ") + std::string(KECRA_BINARY) + " " + arguments +
+                              " 2>&1 <" + input_file;
   CommandResult result;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return result;

@@ -107,7 +107,7 @@ inline llm::ChatRequest GeneratePoses(const std::string& instruction, const std:
 inline llm::ChatRequest PromptOnly(const std::string& instruction, const std::string& environment) {
   return Request(ReadAsset("prompt_only.system.txt"),
                  Fill(ReadAsset("prompt_only.user.txt"),
-                      {{"demonstrations", "None"}, {"environment", environment}, {"instruction", instruction}}));
+                      {{"demonstrations", ""}, {"environment", environment}, {"instruction", instruction}}));
 }
 
 // Appends a pose-fix turn (the previous answer, the problems) to a Generate Poses conversation.

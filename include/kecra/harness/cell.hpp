@@ -31,8 +31,8 @@ std::vector<motion::SlipEvent> SlipsOf(const scenario::Scenario& scenario, const
 // What one worker keeps for all its trials. Not thread safe: one per worker.
 class Workbench {
  public:
-  // `checkpoints` is the checkpoint database (":memory:" for none kept). Loads the prompts and the
-  // prompt-only demonstrations from assets/prompts/. Throws InputError for unusable files.
+  // `checkpoints` is the checkpoint database (":memory:" for none kept). Loads the prompts from
+  // assets/prompts/. Throws InputError for unusable files.
   Workbench(std::unique_ptr<sim::SceneModel> scene, std::unique_ptr<ChatBackend> chat,
             const std::filesystem::path& checkpoints);
   ~Workbench();
@@ -42,9 +42,13 @@ class Workbench {
   render::Renderer& RendererFor(int width, int height);
   const perception::Perceiver& perceiver() const { return *perceiver_; }
   ChatBackend& chat() { return *chat_; }
+  // Replaces the chat backend (a stream of another model). Throws InputError for null.
+  void UseChat(std::unique_ptr<ChatBackend> chat);
   graph::Checkpointer& checkpoints() { return *checkpoints_; }
+  // Replaces the checkpoint store (a suite's stream starts on a fresh ":memory:" one). Throws
+  // StorageError for a file that cannot be used.
+  void UseCheckpoints(const std::filesystem::path& checkpoints);
   const agent::PromptLibrary& prompts() const { return prompts_; }
-  const std::string& demonstrations() const { return demonstrations_; }
 
  private:
   std::unique_ptr<sim::SceneModel> scene_;
@@ -53,7 +57,6 @@ class Workbench {
   std::unique_ptr<perception::Perceiver> perceiver_;
   std::map<std::pair<int, int>, std::unique_ptr<render::Renderer>> renderers_;
   agent::PromptLibrary prompts_;
-  std::string demonstrations_;
 };
 
 struct CellOptions {
@@ -64,6 +67,9 @@ struct CellOptions {
   // Long-term memory for the full mode (must outlive the cell; null: none). A stream of trials
   // shares one, so knowledge accumulates in trial order; no-kg and prompt-only never touch it.
   agent::LongTermMemory* memory = nullptr;
+  // Prompt-only: the demonstrations shown (text, see harness/demonstrations.hpp; empty: none, and
+  // the prompt then has no demonstrations section).
+  std::string demonstrations;
 };
 
 // One scenario at the cell. The workbench and the scenario must outlive it.

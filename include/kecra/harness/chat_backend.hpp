@@ -25,6 +25,10 @@ struct LlmSettings {
   std::uint64_t seed = 1;             // the reference planner's seed; sent to servers as `seed`
 };
 
+// The model name requests under `settings` send: the reference planner's, or the server model
+// (default gpt-4o).
+std::string ModelNameOf(const LlmSettings& settings);
+
 // Owns the model chain (backend, cache, caching decorator) for as long as it is used.
 class ChatBackend {
  public:

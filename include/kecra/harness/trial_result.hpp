@@ -73,6 +73,15 @@ struct TrialTimings {
   double llm_s = 0.0;             // the LLM calls' latency
   double execution_wall_s = 0.0;  // executing poses in physics
   double sim_s = 0.0;             // simulated seconds of execution
+  // Exclusive wall time per stage (core/stage_clock.hpp) during the trial: mj_step, rendering,
+  // perception on rendered frames, the chat model, long-term memory, the checkpoint store; the
+  // rest of total_s is IK, the executor, the operator, setup and judging.
+  double physics_s = 0.0;
+  double rendering_s = 0.0;
+  double perception_s = 0.0;
+  double planner_s = 0.0;
+  double memory_s = 0.0;
+  double database_s = 0.0;
 };
 
 struct TrialResult {
@@ -104,6 +113,9 @@ struct TrialResult {
   std::vector<DialogueTurn> dialogue;
   // What long-term memory was asked and found (kecra mode only; the episode holds the same).
   std::vector<agent::RetrievalRecord> retrievals;
+  // The episode record: the agent's final state (node visits, LLM calls, answers, executions);
+  // absent after a crash.
+  std::optional<agent::AgentState> episode;
 };
 
 void to_json(nlohmann::json& j, const TrialResult& result);

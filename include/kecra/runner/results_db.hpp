@@ -1,0 +1,141 @@
+// The results database of suite runs (SQLite; docs/results.md has the schema): runs with the
+// resolved suite and the build and host context, streams, one row per trial with every field of
+// the harness's TrialResult (and the whole record as JSON), the episode's node events, LLM calls
+// and retrievals. Each trial is written in one transaction, so a run killed at any moment loses
+// at most the trials in flight.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "kecra/core/sqlite.hpp"
+#include "kecra/harness/trial_result.hpp"
+#include "kecra/runner/suite.hpp"
+#include "kecra/runner/table.hpp"
+
+namespace kecra::runner {
+
+// The schema version this build writes and reads.
+inline constexpr int kResultsSchemaVersion = 1;
+
+// Where and with what a run was made.
+struct RunContext {
+  std::string host;
+  std::string kecra_version;
+  std::string revision;
+  std::string build;  // build type, compiler, GL backend
+  nlohmann::json versions = nlohmann::json::object();  // mujoco, sqlite, opencv, nlohmann_json, yaml_cpp
+  std::string command;  // the command line
+  // The context of this process.
+  static RunContext Current(const std::string& command);
+};
+
+struct RunRecord {
+  std::int64_t run_id = 0;
+  std::string suite_name;
+  std::string suite_hash;
+  nlohmann::json suite;  // ResolvedSuite
+  std::string shard;     // "K/N" ("1/1" unsharded)
+  RunContext context;
+  std::string started_at, ended_at;  // UTC, ISO 8601 (ended_at empty while running or after a kill)
+  std::string status;                // running, finished, interrupted, failed
+};
+
+// One row of the streams table.
+struct StreamRecord {
+  std::string key;
+  std::string suite_variant;
+  std::string category;
+  std::string mode;
+  std::string model;
+  int first = 0;
+  int trials = 0;
+  double expected_cost = 0.0;
+};
+
+// One stored trial.
+struct StoredTrial {
+  std::string stream_key;
+  std::string suite_variant;  // the suite variant's name ("" for none)
+  std::int64_t run_id = 0;
+  std::string video;          // the video file relative to the database's folder ("" for none)
+  harness::TrialResult result;
+};
+
+// Which trials to read.
+struct TrialFilter {
+  std::string status;    // a TrialStatus name ("" any)
+  std::string category;  // ("" any)
+  std::string mode;      // ("" any)
+  std::string stream_key;  // ("" any)
+};
+
+class ResultsDb {
+ public:
+  // Opens (read-write: creates) a results database. Throws StorageError for a file that is not
+  // one (not SQLite, another schema version, a folder that does not exist).
+  static std::unique_ptr<ResultsDb> Open(const std::filesystem::path& path, sqlite::Access access = sqlite::Access::kReadWrite);
+  ~ResultsDb();
+
+  const std::filesystem::path& path() const { return db_->path(); }
+
+  // Records a new run of `suite` (shard "K/N") with `context`; returns its id.
+  std::int64_t BeginRun(const Suite& suite, const std::string& shard, const RunContext& context);
+  // Copies a run from another database (merge); returns the new id.
+  std::int64_t CopyRun(const RunRecord& run);
+  // Sets a run's end time and status.
+  void EndRun(std::int64_t run_id, const std::string& status);
+  std::vector<RunRecord> Runs();
+
+  // Records the streams (idempotent by key).
+  void AddStreams(const Suite& suite, const std::vector<StreamSpec>& streams);
+  void AddStreams(const std::vector<StreamRecord>& streams);
+  std::vector<StreamRecord> Streams();
+
+  // Writes one trial, with its node events, LLM calls and retrievals, in one transaction. Returns
+  // false (and writes nothing) when the database already holds that (stream, trial index).
+  bool WriteTrial(std::int64_t run_id, const std::string& stream_key, const std::string& suite_variant,
+                  const harness::TrialResult& result, const std::string& video);
+  // The trial indices a stream already holds.
+  std::set<int> DoneTrials(const std::string& stream_key);
+  std::int64_t TrialCount();
+  // Stored trials, ordered by stream key and trial index. Throws kecra::Error for a record that
+  // does not read back, naming the stream and index.
+  std::vector<StoredTrial> Trials(const TrialFilter& filter = {});
+  // What tables need: one summary per trial, and the context of the runs.
+  std::vector<TrialSummary> Summaries();
+  TableContext Context();
+
+ private:
+  explicit ResultsDb(std::unique_ptr<sqlite::Database> db) : db_(std::move(db)) {}
+  std::unique_ptr<sqlite::Database> db_;
+};
+
+struct MergeSummary {
+  int runs = 0;
+  int trials = 0;           // trials in the merged database
+  int duplicates = 0;       // trials found in more than one input (kept once: the first)
+  int differing = 0;        // of those, duplicates whose records differ beyond timings
+};
+
+// Merges results databases (shards run anywhere) into a new database `out` (it must not exist):
+// every run, stream and trial, each (stream, trial index) once. Throws InputError, writing
+// nothing, for inputs of different suites or builds unless `force`, or for an `out` that exists.
+MergeSummary MergeResults(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& out, bool force);
+
+// A trial record without what differs between identical runs (timings, LLM latencies, the
+// run it was written by): what "the same trial rows" means.
+nlohmann::json ComparableRecord(const harness::TrialResult& result);
+
+// The current UTC time as "2026-12-17T04:05:06Z".
+std::string UtcNow();
+
+}  // namespace kecra::runner
