@@ -162,7 +162,8 @@ class RunCommand final : public Command {
     options.on_progress = [&printer](const runner::Progress& p) { printer(p); };
     const runner::RunSummary summary = runner::RunSuite(suite, options);
     std::cerr << "kecra run: " << summary.written << " trials written" << (summary.already ? " (" + std::to_string(summary.already) + " were already there)" : "")
-              << " in " << Clock(summary.wall_s) << (summary.worker_deaths ? ", " + std::to_string(summary.worker_deaths) + " worker processes died" : "")
+              << " in " << Clock(summary.wall_s) << ", worker peak RSS " << summary.worker_peak_rss_kb / 1024 << " MiB"
+              << (summary.worker_deaths ? ", " + std::to_string(summary.worker_deaths) + " worker processes died" : "")
               << "\n";
     if (summary.interrupted) {
       std::cerr << "kecra run: interrupted; continue with: kecra run " << suite_ << " --out " << out_ << " --resume\n";

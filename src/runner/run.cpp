@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -516,6 +517,8 @@ RunSummary RunSuite(const Suite& suite, const RunOptions& options) {
     }
   }
   summary.interrupted = stop_requests > 0;
+  struct rusage usage {};
+  if (getrusage(RUSAGE_CHILDREN, &usage) == 0) summary.worker_peak_rss_kb = usage.ru_maxrss;
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   db->EndRun(summary.run_id, !worker_error.empty() ? "failed" : summary.interrupted ? "interrupted" : "finished");
   if (!worker_error.empty()) throw Error("a worker could not run its stream: " + worker_error);

@@ -58,6 +58,7 @@ struct RunSummary {
   int worker_deaths = 0;
   bool interrupted = false;
   double wall_s = 0.0;
+  long worker_peak_rss_kb = 0;  // the largest peak resident set of a worker process (getrusage), KiB
 };
 
 // Runs the suite's shard into `options.out`. Throws InputError before anything runs for bad
