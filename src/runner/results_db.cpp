@@ -216,7 +216,9 @@ bool ResultsDb::WriteTrial(std::int64_t run_id, const std::string& stream_key, c
     exists.Bind(1, stream_key).Bind(2, std::int64_t{r.trial_index});
     if (exists.Step()) return false;
   }
-  const json record = r;
+  json record = r;
+  const json episode = record.at("episode");
+  record.erase("episode");  // stored once, in its own column
   sqlite::Statement insert(
       *db_,
       "INSERT INTO trials(stream_key, trial_index, run_id, suite_variant, category, mode, model, label, thread_id, scenario,"
@@ -242,7 +244,7 @@ bool ResultsDb::WriteTrial(std::int64_t run_id, const std::string& stream_key, c
   bind(r.perception.max_position_error_m);
   bind(record.at("verdicts").dump())(record.at("perception").dump())(record.at("dialogue").dump());
   bind(record.at("retrievals").dump());
-  if (r.episode) bind(record.at("episode").dump()); else bind.Null();
+  if (r.episode) bind(episode.dump()); else bind.Null();
   bind(video)(record.dump())(UtcNow());
   insert.Step();
   if (r.episode) {
@@ -256,7 +258,7 @@ bool ResultsDb::WriteTrial(std::int64_t run_id, const std::string& stream_key, c
     sqlite::Statement call(*db_,
                            "INSERT INTO llm_calls(stream_key, trial_index, seq, node, prompt_tokens, completion_tokens, latency_s, from_cache,"
                            " finish_reason, messages, answer) VALUES(?,?,?,?,?,?,?,?,?,?,?)");
-    const json calls = record.at("episode").at("llm_calls");
+    const json& calls = episode.at("llm_calls");
     for (std::size_t k = 0; k < e.llm_calls.size(); ++k) {
       const agent::LlmCall& c = e.llm_calls[k];
       call.Reset();
@@ -299,7 +301,7 @@ std::int64_t ResultsDb::TrialCount() {
 
 std::vector<StoredTrial> ResultsDb::Trials(const TrialFilter& filter) {
   sqlite::Statement select(*db_,
-                           "SELECT stream_key, trial_index, suite_variant, run_id, video, record FROM trials"
+                           "SELECT stream_key, trial_index, suite_variant, run_id, video, record, episode FROM trials"
                            " WHERE (?1 = '' OR status = ?1) AND (?2 = '' OR category = ?2) AND (?3 = '' OR mode = ?3)"
                            " AND (?4 = '' OR stream_key = ?4) ORDER BY stream_key, trial_index");
   select.Bind(1, filter.status).Bind(2, filter.category).Bind(3, filter.mode).Bind(4, filter.stream_key);
@@ -311,7 +313,9 @@ std::vector<StoredTrial> ResultsDb::Trials(const TrialFilter& filter) {
     t.run_id = select.Int(3);
     t.video = select.Text(4);
     try {
-      t.result = json::parse(select.Text(5)).get<harness::TrialResult>();
+      json record = json::parse(select.Text(5));
+      record["episode"] = select.IsNull(6) ? json(nullptr) : json::parse(select.Text(6));
+      t.result = record.get<harness::TrialResult>();
     } catch (const std::exception& e) {
       throw Error(db_->Where() + ": trial " + std::to_string(select.Int(1)) + " of stream '" + t.stream_key + "' does not read back: " +
                   e.what());

@@ -3,6 +3,8 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cctype>
 #include <csignal>
 #include <cstdlib>
 #include <fstream>
@@ -164,6 +166,12 @@ TEST_F(AgentTest, PromptOnlyIsOneCallAndOneStep) {
   EXPECT_EQ(chat.requests.size(), 1u);
   EXPECT_EQ(result.steps, 1);
   EXPECT_EQ(op.used(), 0u);
+  // With no demonstrations given, the prompt never mentions any.
+  for (const auto& message : chat.requests.at(0).messages) {
+    std::string lower = message.content;
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    EXPECT_EQ(lower.find("demonstration"), std::string::npos) << message.content;
+  }
 }
 
 TEST_F(AgentTest, EmptyInstructionAndUnknownCheckpointAreClearErrors) {

@@ -125,6 +125,12 @@ TEST(RunnerCliTest, SmokeRunPrintsTable1AndTwoRunsGiveTheSameRows) {
   EXPECT_NE(r.output.find("| KECRA (full) |"), std::string::npos) << r.output;
   const auto reference = Rows(Reference());
   EXPECT_EQ(reference.size(), 18u);
+  // Prompt-only trials are shown the shipped demonstrations (never their own family's: runner_test).
+  for (const auto& [key, record] : reference) {
+    if (record.at("mode") != "prompt-only") continue;
+    const std::string prompt = record.at("episode").at("llm_calls").at(0).at("messages").at(1).at("content");
+    EXPECT_EQ(prompt.rfind("## Demonstrations\nDemonstration 1\n", 0), 0u) << key << "\n" << prompt.substr(0, 300);
+  }
   EXPECT_EQ(Rows(Scratch() / "again.db"), reference);
 }
 
@@ -274,6 +280,10 @@ TEST(RunnerCliTest, TrialsAndDemonstrationsComeFromTheDatabase) {
   ASSERT_EQ(listed.status, 0) << listed.output;
   EXPECT_NE(listed.output.find("6 trials\n"), std::string::npos) << listed.output;
   EXPECT_NE(listed.output.find("single_arm kecra t0"), std::string::npos) << listed.output;
+  const CommandResult compared = RunKecra("compare " + Reference().string() + " " + FixedDatabase().string());
+  ASSERT_EQ(compared.status, 0) << compared.output;
+  EXPECT_NE(compared.output.find("Leaderboard"), std::string::npos) << compared.output;  // two models
+  EXPECT_EQ(RunKecra("compare " + Reference().string()).status, 2);
   const fs::path demos = Scratch() / "demos.json";
   const CommandResult extracted = RunKecra("demos extract " + Reference().string() + " -o " + demos.string());
   ASSERT_EQ(extracted.status, 0) << extracted.output;
