@@ -163,7 +163,7 @@ class RunCommand final : public Command {
     const runner::RunSummary summary = runner::RunSuite(suite, options);
     std::cerr << "kecra run: " << summary.written << " trials written" << (summary.already ? " (" + std::to_string(summary.already) + " were already there)" : "")
               << " in " << Clock(summary.wall_s) << ", worker peak RSS " << summary.worker_peak_rss_kb / 1024 << " MiB"
-              << (summary.worker_deaths ? ", " + std::to_string(summary.worker_deaths) + " worker processes died" : "")
+              << (summary.worker_deaths ? ", worker processes that died: " + std::to_string(summary.worker_deaths) : "")
               << "\n";
     if (summary.interrupted) {
       std::cerr << "kecra run: interrupted; continue with: kecra run " << suite_ << " --out " << out_ << " --resume\n";

@@ -40,7 +40,8 @@ volatile std::sig_atomic_t stop_requests = 0;  // parent: SIGINT/SIGTERM count; 
 
 void CountStop(int) { stop_requests = stop_requests + 1; }
 
-// Installs `handler` for SIGINT and SIGTERM and restores the previous handlers when it goes.
+// Counts SIGINT and SIGTERM as stop requests and ignores SIGPIPE (a worker that died is seen
+// through its pipe, not by a signal) while it lives; restores the previous handlers after.
 class StopSignals {
  public:
   StopSignals() {
@@ -50,14 +51,17 @@ class StopSignals {
     sigemptyset(&action.sa_mask);
     sigaction(SIGINT, &action, &old_int_);
     sigaction(SIGTERM, &action, &old_term_);
+    action.sa_handler = SIG_IGN;
+    sigaction(SIGPIPE, &action, &old_pipe_);
   }
   ~StopSignals() {
     sigaction(SIGINT, &old_int_, nullptr);
     sigaction(SIGTERM, &old_term_, nullptr);
+    sigaction(SIGPIPE, &old_pipe_, nullptr);
   }
 
  private:
-  struct sigaction old_int_ {}, old_term_ {};
+  struct sigaction old_int_ {}, old_term_ {}, old_pipe_ {};
 };
 
 // ------------------------------------------------------------------ pipes
@@ -269,6 +273,8 @@ WorkerHandle Spawn(const Suite& suite, const std::vector<StreamSpec>& streams, c
     struct sigaction action {};
     action.sa_handler = SIG_IGN;  // Ctrl-C reaches the whole process group: the parent decides
     sigaction(SIGINT, &action, nullptr);
+    action.sa_handler = SIG_DFL;  // a write to a parent that is gone ends the worker
+    sigaction(SIGPIPE, &action, nullptr);
     action.sa_handler = CountStop;  // the parent's stop request: finish the trial in flight
     sigaction(SIGTERM, &action, nullptr);
     stop_requests = 0;
@@ -349,7 +355,6 @@ RunSummary RunSuite(const Suite& suite, const RunOptions& options) {
   fs::path video_dir = options.out;
   video_dir.replace_extension();
   video_dir += "_videos";
-  if (video != VideoPolicy::kNone) fs::create_directories(video_dir);
   const RunContext context = RunContext::Current(options.command);
 
   RunSummary summary;
@@ -374,15 +379,15 @@ RunSummary RunSuite(const Suite& suite, const RunOptions& options) {
       progress.push_back(p);
     }
   }
+  if (video != VideoPolicy::kNone) fs::create_directories(video_dir);
   std::deque<int> queue;  // streams with work left, most expensive first
   std::vector<int> order(streams.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return streams[a].expected_cost > streams[b].expected_cost; });
-  double cost_total = 0.0, cost_left = 0.0;
+  double cost_left = 0.0;  // expected cost of the trials still to run
   for (int i : order) {
     const StreamProgress& p = progress[static_cast<std::size_t>(i)];
     const double per_trial = streams[i].expected_cost / std::max(1, streams[i].trials);
-    cost_total += per_trial * p.total;
     cost_left += per_trial * (p.total - p.done);
     if (p.done < p.total) queue.push_back(i);
   }
@@ -497,15 +502,17 @@ RunSummary RunSuite(const Suite& suite, const RunOptions& options) {
         if (!worker_error.empty()) {
           for (WorkerHandle& other : workers) kill(other.pid, SIGTERM);
           stop_requests = stop_requests + 1;
-        } else if (!w.in_flight.is_null() && !hard_stop) {  // a crash record for the trial it died in; the stream goes on elsewhere
-          const harness::TrialResult crash = DeadWorkerRecord(w.in_flight, s, status);
-          if (db->WriteTrial(summary.run_id, s.key, suite.variants[static_cast<std::size_t>(s.variant)].name, crash, "")) {
-            ++summary.written;
-            ++progress[static_cast<std::size_t>(w.stream)].done;
-            cost_left -= s.expected_cost / std::max(1, s.trials);
+        } else {
+          if (!w.in_flight.is_null() && !hard_stop) {  // a crash record for the trial it died in
+            const harness::TrialResult crash = DeadWorkerRecord(w.in_flight, s, status);
+            if (db->WriteTrial(summary.run_id, s.key, suite.variants[static_cast<std::size_t>(s.variant)].name, crash, "")) {
+              ++summary.written;
+              ++progress[static_cast<std::size_t>(w.stream)].done;
+              cost_left -= s.expected_cost / std::max(1, s.trials);
+            }
+            report(s.label + " t" + std::to_string(crash.trial_index) + " crash: " + crash.detail);
           }
-          report(s.label + " t" + std::to_string(crash.trial_index) + " crash: " + crash.detail);
-          if (!stop_requests) queue.push_front(w.stream);
+          if (!stop_requests) queue.push_front(w.stream);  // the stream goes on in a new worker
         }
       }
       workers.erase(workers.begin() + static_cast<std::ptrdiff_t>(k));

@@ -39,6 +39,13 @@ fs::path Scratch() {
   return dir;
 }
 
+// Removes the scratch folder when the test program ends.
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override { fs::remove_all(Scratch()); }
+};
+[[maybe_unused]] ::testing::Environment* const scratch_cleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
 // Every trial row of a results database, as "stream|index" -> the record without timings.
 std::map<std::string, json> Rows(const fs::path& db_path) {
   auto db = runner::ResultsDb::Open(db_path, sqlite::Access::kReadOnly);
@@ -191,6 +198,40 @@ TEST(RunnerCliTest, CtrlCStopsAfterTheTrialsInFlightAndResumes) {
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   EXPECT_NE(resumed.output.find("were already there"), std::string::npos) << resumed.output;
   EXPECT_EQ(Rows(db), Rows(Reference()));
+}
+
+// The worker processes of the run `pid` (its children).
+std::vector<pid_t> Workers(pid_t pid) {
+  std::ifstream children("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children");
+  std::vector<pid_t> out;
+  for (pid_t child; children >> child;) out.push_back(child);
+  return out;
+}
+
+TEST(RunnerCliTest, AWorkerThatDiesLeavesACrashRowAndTheSuiteGoesOn) {
+  const fs::path db = Scratch() / "worker_killed.db";
+  const pid_t pid = StartRun(db, {"--jobs", "2"});
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline && StoredTrials(db) == 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // into the worker's next trial
+  const std::vector<pid_t> workers = Workers(pid);
+  ASSERT_FALSE(workers.empty());
+  kill(workers.front(), SIGKILL);
+  ASSERT_EQ(WaitFor(pid, 120.0), 0);
+  const auto rows = Rows(db);
+  EXPECT_EQ(rows.size(), 18u);
+  int crashes = 0;
+  for (const auto& [key, record] : rows) {
+    if (record.at("status") != "crash") continue;
+    ++crashes;
+    EXPECT_NE(record.at("detail").get<std::string>().find("died of signal 9"), std::string::npos) << record.at("detail");
+  }
+  EXPECT_LE(crashes, 1);  // the trial in flight (none when it died between two trials)
+  std::ifstream log(db.string() + ".log");
+  const std::string output((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(output.find("worker processes that died: 1"), std::string::npos) << output;
+  auto results = runner::ResultsDb::Open(db, sqlite::Access::kReadOnly);
+  EXPECT_EQ(results->Runs().back().status, "finished");
 }
 
 TEST(RunnerCliTest, TwoShardsMergedEqualTheUnshardedRun) {
