@@ -31,7 +31,7 @@ wall=$(run "$suite" "$jobs" "$db")
 trials=$(sqlite3 "$db" "SELECT count(*) FROM trials")
 echo "wall time: $wall s for $trials trials ($(awk "BEGIN { printf \"%.2f\", $trials / $wall }") trials/s), $(grep -o 'worker peak RSS [0-9]* MiB' "$db.log")"
 echo "stage shares of the trials' wall time (sum over workers):"
-sqlite3 -separator ' ' "$db" "SELECT printf('  %-22s %6.1f s  %5.1f %%', 'total', sum(total_s), 100.0);
+sqlite3 "$db" "SELECT printf('  %-22s %6.1f s  %5.1f %%', 'total', sum(total_s), 100.0) FROM trials;
   SELECT printf('  %-22s %6.1f s  %5.1f %%', 'physics (mj_step)', sum(physics_s), 100 * sum(physics_s) / sum(total_s)) FROM trials;
   SELECT printf('  %-22s %6.1f s  %5.1f %%', 'rendering', sum(rendering_s), 100 * sum(rendering_s) / sum(total_s)) FROM trials;
   SELECT printf('  %-22s %6.1f s  %5.1f %%', 'perception', sum(perception_s), 100 * sum(perception_s) / sum(total_s)) FROM trials;
@@ -40,8 +40,7 @@ sqlite3 -separator ' ' "$db" "SELECT printf('  %-22s %6.1f s  %5.1f %%', 'total'
   SELECT printf('  %-22s %6.1f s  %5.1f %%', 'database (checkpoints)', sum(database_s), 100 * sum(database_s) / sum(total_s)) FROM trials;
   SELECT printf('  %-22s %6.1f s  %5.1f %%', 'other (IK, executor, operator, setup)',
          sum(total_s - physics_s - rendering_s - perception_s - planner_s - memory_s - database_s),
-         100 * sum(total_s - physics_s - rendering_s - perception_s - planner_s - memory_s - database_s) / sum(total_s)) FROM trials;" \
-  2>/dev/null | sed -n '2,$p' || true
+         100 * sum(total_s - physics_s - rendering_s - perception_s - planner_s - memory_s - database_s) / sum(total_s)) FROM trials;"
 echo "per category and mode (mean s per trial):"
 sqlite3 "$db" "SELECT printf('  %-13s %-12s %5.2f s', category, mode, avg(total_s)) FROM trials GROUP BY category, mode ORDER BY category, mode"
 
