@@ -76,7 +76,10 @@ class ExecCommand final : public Command {
     }
     std::cout << "verdict: " << (goal.all_hold && report.ok() ? "goal met" : "goal not met") << " (wall "
               << report.wall_seconds << " s, simulated " << report.sim_seconds << " s)\n";
-    if (recorder) std::cout << "video: " << recorder->count() << " frames to " << recorder->destination().string() << "\n";
+    if (recorder) {
+      recorder->Close();
+      std::cout << "video: " << recorder->count() << " frames (" << recorder->codec() << ") to " << recorder->destination().string() << "\n";
+    }
     return goal.all_hold && report.ok() ? 0 : 1;
   }
 

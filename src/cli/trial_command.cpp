@@ -76,6 +76,7 @@ class TrialCommand final : public Command {
     std::unique_ptr<render::VideoRecorder> recorder;
     if (!video_.empty()) {
       recorder = std::make_unique<render::VideoRecorder>(bench->RendererFor(s.width, s.height), video_, 30.0);
+      recorder->SetCaption(request.spec.label + " " + options_.mode);
       cell.executor.on_frame = [&recorder](const sim::SceneState& state) { recorder->Record(state); };
     }
     std::cout << "trial " << request.spec.label << " (" << s.path.string() << "), mode " << options_.mode << ", "
@@ -104,7 +105,11 @@ class TrialCommand final : public Command {
       for (const auto& hit : retrieval.hits) std::cout << "; " << Fixed(hit.similarity, 2) << " \"" << hit.text << "\"";
       std::cout << "\n";
     }
-    if (recorder) std::cout << "video: " << recorder->count() << " frames to " << recorder->destination().string() << "\n";
+    if (recorder) {
+      recorder->Hold(1.5, r.label + " " + r.mode + ": " + harness::TrialStatusName(r.status));
+      recorder->Close();
+      std::cout << "video: " << recorder->count() << " frames (" << recorder->codec() << ") to " << recorder->destination().string() << "\n";
+    }
     return r.status == harness::TrialStatus::kSuccess ? 0 : 1;
   }
 

@@ -13,15 +13,24 @@ namespace kecra::render {
 
 namespace fs = std::filesystem;
 
-VideoRecorder::VideoRecorder(Renderer& renderer, fs::path path, double fps) : renderer_(renderer), path_(std::move(path)) {
+VideoRecorder::VideoRecorder(Renderer& renderer, fs::path path, double fps) : renderer_(renderer), path_(std::move(path)), fps_(fps) {
   if (!std::isfinite(fps) || fps <= 0.0 || fps > 240.0) {
     throw InputError("video frame rate " + std::to_string(fps) + " for '" + path_.string() + "'; expected a number in (0, 240]");
   }
   const fs::path folder = path_.has_parent_path() ? path_.parent_path() : fs::path(".");
   if (!fs::is_directory(folder)) throw InputError("cannot write video '" + path_.string() + "': no folder " + folder.string());
   const auto& options = renderer_.options();
-  writer_.open(path_.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, cv::Size(options.width, options.height));
+  const cv::Size size(options.width, options.height);
+  // H.264 (what browsers play), else MPEG-4 Part 2, else PNG frames.
+  for (const auto& [fourcc, name] : {std::pair{cv::VideoWriter::fourcc('a', 'v', 'c', '1'), "h264"},
+                                     std::pair{cv::VideoWriter::fourcc('m', 'p', '4', 'v'), "mpeg4"}}) {
+    if (writer_.open(path_.string(), fourcc, fps, size)) {
+      codec_ = name;
+      break;
+    }
+  }
   if (!writer_.isOpened()) {
+    codec_ = "png";
     frames_folder_ = path_;
     frames_folder_.replace_extension();
     frames_folder_ += "_frames";
@@ -30,18 +39,40 @@ VideoRecorder::VideoRecorder(Renderer& renderer, fs::path path, double fps) : re
   }
 }
 
-void VideoRecorder::Record(const sim::SceneState& state) {
-  const Frame frame = renderer_.Render(state);
+void VideoRecorder::Append(const cv::Mat& rgb, const std::string& caption) {
+  cv::Mat frame = rgb.clone();
+  if (!caption.empty()) {
+    // Dark box, white text, top left; sized to the frame (0.4 of the font at 240 px high).
+    const double scale = 0.4 * frame.rows / 240.0;
+    const int thickness = std::max(1, frame.rows / 240);
+    int baseline = 0;
+    const cv::Size text = cv::getTextSize(caption, cv::FONT_HERSHEY_SIMPLEX, scale, thickness, &baseline);
+    cv::rectangle(frame, cv::Point(0, 0), cv::Point(std::min(frame.cols, text.width + 8), text.height + baseline + 8), cv::Scalar(0, 0, 0),
+                  cv::FILLED);
+    cv::putText(frame, caption, cv::Point(4, text.height + 4), cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(255, 255, 255), thickness,
+                cv::LINE_AA);
+  }
   if (writer_.isOpened()) {
     cv::Mat bgr;
-    cv::cvtColor(frame.rgb, bgr, cv::COLOR_RGB2BGR);
+    cv::cvtColor(frame, bgr, cv::COLOR_RGB2BGR);
     writer_.write(bgr);
   } else {
     std::ostringstream name;
     name << "frame_" << std::setw(5) << std::setfill('0') << count_ << ".png";
-    WriteRgb(frames_folder_ / name.str(), frame.rgb);
+    WriteRgb(frames_folder_ / name.str(), frame);
   }
   ++count_;
+}
+
+void VideoRecorder::Record(const sim::SceneState& state) {
+  last_rgb_ = renderer_.Render(state).rgb;
+  Append(last_rgb_, caption_);
+}
+
+void VideoRecorder::Hold(double seconds, const std::string& caption) {
+  if (last_rgb_.empty()) return;
+  const int frames = std::max(1, static_cast<int>(std::lround(seconds * fps_)));
+  for (int i = 0; i < frames; ++i) Append(last_rgb_, caption);
 }
 
 void VideoRecorder::Close() {

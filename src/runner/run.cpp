@@ -99,6 +99,7 @@ std::optional<std::string> ReadLine(int fd, std::string& buffer) {
 std::string VideoName(const std::string& stream_key, int trial_index) {
   std::string name;
   for (char c : stream_key) name += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.') ? c : '_';
+  name.erase(0, name.find_first_not_of('_'));  // a suite without variants: the key starts with '|'
   return name + "_t" + std::to_string(trial_index) + ".mp4";
 }
 
@@ -165,6 +166,7 @@ class Worker {
         partial = final_video;
         partial.replace_extension(".partial.mp4");
         recorder = std::make_unique<render::VideoRecorder>(bench_->RendererFor(kVideoWidth, kVideoHeight), partial, 30.0 / kVideoFrameStride);
+        recorder->SetCaption(stream.label + " t" + std::to_string(index));
         options.executor.on_frame = [&recorder, frame = 0](const sim::SceneState& state) mutable {
           if (frame++ % kVideoFrameStride == 0) recorder->Record(state);
         };
@@ -172,6 +174,7 @@ class Worker {
       const harness::TrialResult result = harness::RunTrial(*bench_, request, options);
       std::string video;
       if (recorder) {
+        recorder->Hold(1.5, stream.label + " t" + std::to_string(index) + ": " + harness::TrialStatusName(result.status));
         recorder->Close();
         const bool keep = video_ == VideoPolicy::kAll || result.status != harness::TrialStatus::kSuccess;
         std::error_code ignored;

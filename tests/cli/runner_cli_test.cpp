@@ -260,6 +260,40 @@ TEST(RunnerCliTest, TwoShardsMergedEqualTheUnshardedRun) {
   EXPECT_EQ(again.status, 2) << again.output;
 }
 
+TEST(RunnerCliTest, VideosOfFailuresAreH264BesideTheDatabase) {
+  const fs::path suite = Scratch() / "one_failure.yaml";
+  std::ofstream(suite) << "suite: one_failure\nseed: 2025\ncategories:\n  long_horizon: 1\n  single_arm: 1\nmodes: [prompt-only]\n"
+                          "demonstrations: demonstrations/table1.json\nvideo: failures\n";
+  const fs::path db = Scratch() / "videos.db";
+  const CommandResult r = RunKecra("run " + suite.string() + " --quiet --out " + db.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  auto results = runner::ResultsDb::Open(db, sqlite::Access::kReadOnly);
+  int failures = 0;
+  for (const runner::StoredTrial& t : results->Trials()) {
+    if (t.result.status == harness::TrialStatus::kSuccess) {
+      EXPECT_EQ(t.video, "") << t.result.label;
+      continue;
+    }
+    ++failures;
+    ASSERT_FALSE(t.video.empty()) << t.result.label;
+    const fs::path video = Scratch() / t.video;
+    ASSERT_TRUE(fs::is_regular_file(video)) << video;
+    FILE* pipe = popen(("ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=codec_name,pix_fmt,nb_read_frames -of csv=p=0 '" +
+                        video.string() + "'").c_str(),
+                       "r");
+    ASSERT_NE(pipe, nullptr);
+    char line[256] = {0};
+    const std::string info = fgets(line, sizeof(line), pipe) ? line : "";
+    pclose(pipe);
+    EXPECT_EQ(info.rfind("h264,yuv420p,", 0), 0u) << info;  // what browsers play
+    EXPECT_GT(std::atoi(info.substr(info.rfind(',') + 1).c_str()), 30) << info;
+  }
+  EXPECT_GE(failures, 1);
+  for (const auto& entry : fs::directory_iterator(Scratch() / "videos_videos")) {
+    EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << entry.path();
+  }
+}
+
 // A results database of fixed records (no run of the planner): what the expected tables are made from.
 fs::path FixedDatabase() {
   const fs::path dir = Scratch() / "fixed";
