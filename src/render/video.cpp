@@ -17,6 +17,7 @@ VideoRecorder::VideoRecorder(Renderer& renderer, fs::path path, double fps) : re
   if (!std::isfinite(fps) || fps <= 0.0 || fps > 240.0) {
     throw InputError("video frame rate " + std::to_string(fps) + " for '" + path_.string() + "'; expected a number in (0, 240]");
   }
+  if (fs::is_directory(path_)) throw InputError("cannot write video '" + path_.string() + "': it is a folder; expected a file path such as run.mp4");
   const fs::path folder = path_.has_parent_path() ? path_.parent_path() : fs::path(".");
   if (!fs::is_directory(folder)) throw InputError("cannot write video '" + path_.string() + "': no folder " + folder.string());
   const auto& options = renderer_.options();

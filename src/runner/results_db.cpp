@@ -326,7 +326,10 @@ std::vector<StoredTrial> ResultsDb::Trials(const TrialFilter& filter) {
 }
 
 std::vector<TrialSummary> ResultsDb::Summaries() {
-  sqlite::Statement select(*db_, "SELECT suite_variant, category, mode, model, status, steps FROM trials ORDER BY stream_key, trial_index");
+  // In the suite's order of streams (the order they were recorded in), then by trial index.
+  sqlite::Statement select(*db_,
+                           "SELECT t.suite_variant, t.category, t.mode, t.model, t.status, t.steps FROM trials t"
+                           " LEFT JOIN streams s ON s.stream_key = t.stream_key ORDER BY s.rowid, t.trial_index");
   std::vector<TrialSummary> out;
   while (select.Step()) {
     out.push_back({select.Text(0), select.Text(1), select.Text(2), select.Text(3), select.Text(4), static_cast<int>(select.Int(5))});

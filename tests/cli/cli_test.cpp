@@ -1,6 +1,8 @@
 // The command line as a user meets it: exit statuses, one-line errors, files written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -112,6 +114,22 @@ TEST(CliExecTest, MalformedPoseFileNamesThePoseAndExitsTwo) {
   const auto result = RunKecra("exec default " + file.string());
   EXPECT_EQ(result.status, 2) << result.output;
   EXPECT_NE(result.output.find("pose 1: arm must be 0 (right) or 1 (left), got 2"), std::string::npos) << result.output;
+  fs::remove_all(dir);
+}
+
+TEST(CliExecTest, VideoIsH264AndBadVideoOptionsExitTwo) {
+  const fs::path dir = TempDir();
+  const std::string poses = std::string(KECRA_SOURCE_DIR) + "/scenarios/poses/red_on_blue.json";
+  const auto result = RunKecra("exec default " + poses + " --video " + (dir / "run.mp4").string() + " --fps 10");
+  EXPECT_EQ(result.status, 0) << result.output;
+  EXPECT_NE(result.output.find("frames (h264) to"), std::string::npos) << result.output;
+  for (const std::string& bad : {"--video " + dir.string(), "--video " + (dir / "run.mp4").string() + " --fps nan",
+                                 "--video " + (dir / "run.mp4").string() + " --fps -1", "--video " + (dir / "run.mp4").string() + " --fps 1e9"}) {
+    const auto refused = RunKecra("exec default " + poses + " " + bad);
+    EXPECT_EQ(refused.status, 2) << bad << "\n" << refused.output;
+    EXPECT_EQ(std::count(refused.output.begin(), refused.output.end(), '\n'), 1) << bad << "\n" << refused.output;
+  }
+  EXPECT_FALSE(fs::exists(dir.string() + "_frames"));
   fs::remove_all(dir);
 }
 

@@ -16,7 +16,8 @@ namespace kecra::render {
 class VideoRecorder {
  public:
   // Frames of `renderer` (which must outlive the recorder) at `fps` into `path`. Throws
-  // InputError for a folder that does not exist or a frame rate that is not in (0, 240].
+  // InputError for a path that is a folder, a folder that does not exist, or a frame rate that
+  // is not in (0, 240].
   VideoRecorder(Renderer& renderer, std::filesystem::path path, double fps);
   VideoRecorder(const VideoRecorder&) = delete;
   VideoRecorder& operator=(const VideoRecorder&) = delete;

@@ -110,7 +110,7 @@ class ResultsDb {
   // Stored trials, ordered by stream key and trial index. Throws kecra::Error for a record that
   // does not read back, naming the stream and index.
   std::vector<StoredTrial> Trials(const TrialFilter& filter = {});
-  // What tables need: one summary per trial, and the context of the runs.
+  // What tables need: one summary per trial (in the suite's stream order), and the context of the runs.
   std::vector<TrialSummary> Summaries();
   TableContext Context();
 
