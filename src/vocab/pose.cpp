@@ -64,6 +64,10 @@ std::string PoseIssue::Text() const {
       return PoseLabel(index) + ": the " + (arm ? ArmName(*arm) : "?") + " arm cannot follow the straight path at " +
              std::to_string(static_cast<int>(100 * Value(*this, 0))) + "% of the segment: " + detail;
     case PoseIssueKind::kSimulation: return detail;
+    case PoseIssueKind::kTooManyPoses:
+      return "the pose list holds " + std::to_string(values.empty() ? 0 : static_cast<long long>(values[0])) + " poses; at most " +
+             std::to_string(values.size() > 1 ? static_cast<long long>(values[1]) : static_cast<long long>(kMaxPosesPerList)) +
+             " poses per list";
   }
   return detail;
 }
@@ -99,6 +103,11 @@ PoseListParse ParsePoseList(std::string_view json_text) {
   if (document.is_object() && document.contains("poses")) document = document["poses"];
   if (!document.is_array()) {
     parse.issues.push_back({PoseIssueKind::kNotAList, -1, std::nullopt, 0, {}, document.type_name()});
+    return parse;
+  }
+  if (document.size() > kMaxPosesPerList) {
+    parse.issues.push_back({PoseIssueKind::kTooManyPoses, -1, std::nullopt, 0,
+                            {static_cast<double>(document.size()), static_cast<double>(kMaxPosesPerList)}, ""});
     return parse;
   }
   if (document.empty()) parse.issues.push_back({PoseIssueKind::kEmptyList, -1, std::nullopt, 0, {}, ""});

@@ -76,6 +76,11 @@ TaskListParse ParseTaskList(std::string_view answer) {
     parse.errors.push_back("\"tasks\" must be a non-empty list of sub-task objects");
     return parse;
   }
+  if (list->size() > kMaxSubTasks) {
+    parse.errors.push_back("\"tasks\" lists " + std::to_string(list->size()) + " sub-tasks; at most " + std::to_string(kMaxSubTasks) +
+                           " per answer");
+    return parse;
+  }
   for (std::size_t i = 0; i < list->size(); ++i) {
     const nlohmann::json& item = (*list)[i];
     const std::string label = "task " + std::to_string(i + 1);

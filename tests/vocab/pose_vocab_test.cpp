@@ -49,6 +49,20 @@ TEST(PoseVocabularyTest, EachIssueKindIsWordedWithItsValues) {
   EXPECT_THROW(nlohmann::json::parse(R"({"kind": "wobbly", "index": 0})").get<PoseIssue>(), InputError);
 }
 
+TEST(PoseVocabularyTest, ListsOverTheLimitAreOneIssue) {
+  const auto list_of = [](std::size_t count) {
+    std::string text = "[";
+    for (std::size_t i = 0; i < count; ++i) text += std::string(i ? "," : "") + "[0.5, 0, 0.1, 0, 3.1416, 0, 0, 0]";
+    return text + "]";
+  };
+  const PoseListParse parse = ParsePoseList(list_of(kMaxPosesPerList + 1));
+  ASSERT_EQ(parse.issues.size(), 1u);
+  EXPECT_EQ(parse.issues[0].kind, PoseIssueKind::kTooManyPoses);
+  EXPECT_EQ(parse.issues[0].Text(), "the pose list holds 257 poses; at most 256 poses per list");
+  EXPECT_TRUE(parse.poses.empty());
+  EXPECT_TRUE(ParsePoseList(list_of(kMaxPosesPerList)).ok());  // exactly at the limit
+}
+
 TEST(PoseVocabularyTest, ParsingNamesThePoseAndTheValue) {
   const PoseListParse parse = ParsePoseList(R"([[0.4, 0, 0.1, 0, 3.14, 0, 0, 0], [0.4, "x", 0.1, 0, 3.14, 0, 0, 0],
                                                [0.4, 0, 0.1, 0, 3.14, 0, 3, 0], [0.4, 0, 0.1, 0, 3.14, 0, 1, 0.5]])");

@@ -34,6 +34,12 @@ TEST(TaskListTest, NamesEveryProblem) {
   EXPECT_FALSE(ParseTaskList("no json here").ok());
   EXPECT_FALSE(ParseTaskList("{\"tasks\": []}").ok());
   EXPECT_FALSE(ParseTaskList("{\"plan\": 1}").ok());
+  // Over the limit: one error with the count, not one per task.
+  std::string many = "{\"tasks\": [";
+  for (std::size_t i = 0; i <= kMaxSubTasks; ++i) many += std::string(i ? "," : "") + R"({"action": "pick", "object": "red cube", "arm": "right"})";
+  const auto too_many = ParseTaskList(many + "]}");
+  ASSERT_EQ(too_many.errors.size(), 1u);
+  EXPECT_EQ(too_many.errors[0], "\"tasks\" lists 65 sub-tasks; at most 64 per answer");
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 // (0, π, 0).
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -53,6 +54,7 @@ enum class PoseIssueKind {
   kNoIkSolution,      // validation: detail: the IK's account of why
   kTrackingFailure,   // execution: the arm lost the straight path; values = {fraction of the segment}; detail: the IK's account
   kSimulation,        // execution: the physics went unstable; detail: the simulator's message
+  kTooManyPoses,      // the list holds more than kMaxPosesPerList poses; values = {count, limit}
 };
 
 inline constexpr EnumName<PoseIssueKind> kPoseIssueKindNames[] = {
@@ -70,6 +72,7 @@ inline constexpr EnumName<PoseIssueKind> kPoseIssueKindNames[] = {
     {PoseIssueKind::kNoIkSolution, "no_ik_solution"},
     {PoseIssueKind::kTrackingFailure, "tracking_failure"},
     {PoseIssueKind::kSimulation, "simulation"},
+    {PoseIssueKind::kTooManyPoses, "too_many_poses"},
 };
 static_assert(IsCompleteTable(kPoseIssueKindNames));
 
@@ -98,7 +101,12 @@ struct PoseListParse {
   bool ok() const { return issues.empty(); }
 };
 
-// Parses a JSON pose list: an array of 8-number arrays, or an object {"poses": [...]}.
+// The most poses one list may hold (docs/limits.md): a Table 1 plan needs at most about 40, and
+// each pose costs about 0.1 s of wall time in physics.
+inline constexpr std::size_t kMaxPosesPerList = 256;
+
+// Parses a JSON pose list: an array of 8-number arrays, or an object {"poses": [...]}. A list of
+// more than kMaxPosesPerList poses is one kTooManyPoses issue (nothing is parsed).
 // Never throws on bad content: malformed JSON, wrong shapes, non-numbers, non-finite values and
 // arm/gripper values outside {0, 1} become issues naming the pose's index.
 PoseListParse ParsePoseList(std::string_view json_text);

@@ -3,6 +3,7 @@
 // check a plan.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -59,7 +60,10 @@ struct TaskListParse {
   bool ok() const { return errors.empty(); }
 };
 
-// Parses `{"tasks": [...]}` (or a bare array) strictly: JSON object fields of every task checked
+// The most sub-tasks one answer may list (docs/limits.md): a Table 1 plan needs at most about 12.
+inline constexpr std::size_t kMaxSubTasks = 64;
+
+// Parses `{"tasks": [...]}` (or a bare array) strictly (at most kMaxSubTasks tasks): JSON object fields of every task checked
 // (action known, object and arm present, arm left/right, relation known, no unknown keys).
 // Text around one JSON object (a model's prose or a ```json fence) is tolerated. Never throws.
 TaskListParse ParseTaskList(std::string_view answer);
