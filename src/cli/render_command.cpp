@@ -1,14 +1,19 @@
 // `kecra render`: the default scene, rendered off-screen to image files.
+#include <cmath>
 #include <iostream>
 #include <string>
 
 #include "commands.hpp"
+#include "kecra/core/error.hpp"
 #include "kecra/render/image_io.hpp"
 #include "kecra/render/renderer.hpp"
 #include "kecra/sim/scene.hpp"
 
 namespace kecra::cli {
 namespace {
+
+// The longest settle before a render (docs/limits.md): a scene is at rest after about 1 s.
+constexpr double kMaxSettleSeconds = 60.0;
 
 class RenderCommand final : public Command {
  public:
@@ -30,6 +35,10 @@ class RenderCommand final : public Command {
 
   int Run() override {
     options_.Validate();
+    if (!std::isfinite(settle_) || settle_ < 0.0 || settle_ > kMaxSettleSeconds) {
+      throw InputError("--settle " + std::to_string(settle_) + " is out of range; expected 0 to " +
+                       std::to_string(static_cast<int>(kMaxSettleSeconds)) + " simulated seconds");
+    }
     auto scene = model_.empty() ? sim::SceneModel::LoadDefault() : sim::SceneModel::Load(model_);
     sim::SceneState state(*scene);
     if (settle_ > 0) state.StepFor(settle_);

@@ -81,6 +81,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInputCase{"render --out /tmp/kecra_x.png --bogus", "--bogus"},
                       BadInputCase{"render --out /tmp/kecra_x.png --model /nonexistent.xml", "/nonexistent.xml"},
                       BadInputCase{"render --out /nonexistent_dir/x.png", "/nonexistent_dir"},
+                      BadInputCase{"render --out /tmp/kecra_x.png --settle 1e9", "--settle 1000000000.000000 is out of range"},
+                      BadInputCase{"render --out /tmp/kecra_x.png --settle -1", "--settle -1.000000 is out of range"},
+                      BadInputCase{"render --out /tmp/kecra_x.png --settle nan", "--settle nan is out of range"},
                       BadInputCase{"frobnicate", "frobnicate"}));
 
 TEST(CliTest, InvalidModelFileIsReportedWithMujocosMessage) {
