@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "kecra/core/error.hpp"
+#include "kecra/core/text.hpp"
 #include "kecra/core/units.hpp"
 
 namespace kecra::vocab {
@@ -34,7 +35,7 @@ void to_json(nlohmann::json& j, const Pose& pose) { j = pose.ToValues(); }
 
 void from_json(const nlohmann::json& j, Pose& pose) {
   const PoseListParse parse = ParsePoseList(nlohmann::json::array({j}).dump());
-  if (!parse.ok()) throw InputError("malformed pose " + j.dump() + ": " + parse.issues.front().Text());
+  if (!parse.ok()) throw InputError("malformed pose " + Abbreviated(j.dump()) + ": " + parse.issues.front().Text());
   pose = parse.poses.front();
 }
 
@@ -123,7 +124,7 @@ PoseListParse ParsePoseList(std::string_view json_text) {
     bool numeric = true;
     for (int k = 0; k < 8; ++k) {
       if (!item[k].is_number()) {
-        parse.issues.push_back({PoseIssueKind::kNotANumber, index, std::nullopt, k + 1, {}, item[k].dump()});
+        parse.issues.push_back({PoseIssueKind::kNotANumber, index, std::nullopt, k + 1, {}, Abbreviated(item[k].dump())});
         numeric = false;
         break;
       }
@@ -136,11 +137,11 @@ PoseListParse ParsePoseList(std::string_view json_text) {
     }
     if (!numeric) continue;
     if (v[6] != 0.0 && v[6] != 1.0) {
-      parse.issues.push_back({PoseIssueKind::kBadArm, index, std::nullopt, 7, {}, item[6].dump()});
+      parse.issues.push_back({PoseIssueKind::kBadArm, index, std::nullopt, 7, {}, Abbreviated(item[6].dump())});
       continue;
     }
     if (v[7] != 0.0 && v[7] != 1.0) {
-      parse.issues.push_back({PoseIssueKind::kBadGripper, index, std::nullopt, 8, {}, item[7].dump()});
+      parse.issues.push_back({PoseIssueKind::kBadGripper, index, std::nullopt, 8, {}, Abbreviated(item[7].dump())});
       continue;
     }
     Pose pose;

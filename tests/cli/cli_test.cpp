@@ -136,6 +136,24 @@ TEST(CliExecTest, VideoIsH264AndBadVideoOptionsExitTwo) {
   fs::remove_all(dir);
 }
 
+TEST(CliExecTest, HugeValuesAreQuotedShort) {
+  const fs::path dir = TempDir();
+  const fs::path poses = dir / "huge.json";
+  std::ofstream(poses) << "[[0.5, 0, 0.1, 0, 3.14, \"" << std::string(2000000, 'x') << "\", 0, 1]]";
+  const auto result = RunKecra("exec default " + poses.string());
+  EXPECT_EQ(result.status, 2) << result.output.substr(0, 500);
+  EXPECT_LT(result.output.size(), 1000u) << result.output.substr(0, 500);
+  EXPECT_NE(result.output.find("(2000002 characters)"), std::string::npos) << result.output.substr(0, 500);
+  // A file that is not YAML at all (one long scalar) is not quoted whole either.
+  const fs::path text = dir / "notes.yaml";
+  std::ofstream(text) << std::string(100000, 'y');
+  const auto scenario = RunKecra("exec " + text.string() + " " + poses.string());
+  EXPECT_EQ(scenario.status, 2) << scenario.output.substr(0, 500);
+  EXPECT_LT(scenario.output.size(), 1000u) << scenario.output.substr(0, 500);
+  EXPECT_NE(scenario.output.find("(100000 characters)"), std::string::npos) << scenario.output.substr(0, 500);
+  fs::remove_all(dir);
+}
+
 TEST(CliExecTest, UnknownScenarioExitsTwo) {
   const auto result = RunKecra("exec no_such_scenario /dev/null");
   EXPECT_EQ(result.status, 2) << result.output;

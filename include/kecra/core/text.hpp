@@ -2,6 +2,7 @@
 // outside ASCII are kept as they are (lower-casing) or treated as separators (words).
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,5 +17,10 @@ std::string Trim(std::string_view text);
 std::vector<std::string> Words(std::string_view text);
 // `items` joined with `separator`.
 std::string Join(const std::vector<std::string>& items, std::string_view separator = ", ");
+// The most characters of an input value a message quotes (docs/limits.md).
+inline constexpr std::size_t kMaxQuoted = 120;
+// `text` for a message: as it is when at most `max` bytes, else its first `max` bytes and
+// "... (N characters)", so that a huge value never becomes a huge message.
+std::string Abbreviated(std::string_view text, std::size_t max = kMaxQuoted);
 
 }  // namespace kecra
