@@ -1,4 +1,4 @@
-# A quick look: two trials per category in each mode (18 trials, about a minute on 2 cores).
+# A quick look: two trials per category in each mode (18 trials, 11-14 s with 2 workers on the 2-core development VM).
 suite: smoke
 description: two trials per category and mode, for a quick look and the tests
 seed: 2025

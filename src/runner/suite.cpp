@@ -19,9 +19,9 @@ namespace {
 
 const std::vector<std::string> kSettingKeys = {"modes", "llm", "perception", "memory", "demonstrations", "demonstrations_per_prompt"};
 
-// Relative wall time of a trial by category and mode (measured: single-arm 0.6 s, cross-arm
-// 1.2 s, long-horizon 1.5 s per full-mode trial on the development VM; prompt-only runs one
-// execution and no re-perception).
+// Relative wall time of a trial by category and mode, for scheduling and shards only (rough:
+// the Table 1 run at 84696ad measured 0.37 / 1.15 / 2.24 s per full-mode trial and 0.33 / 1.02 /
+// 1.15 s per prompt-only trial on the development VM; results never depend on these numbers).
 double TrialCost(scenario::Category category, agent::AgentMode mode) {
   const double by_category = category == scenario::Category::kSingleArm ? 1.0 : category == scenario::Category::kCrossArm ? 2.0 : 2.5;
   return by_category * (mode == agent::AgentMode::kPromptOnly ? 0.4 : 1.0);
