@@ -20,7 +20,8 @@ set(KECRA_LAYER_memory "agent;kg;llm;vocab;motion")
 set(KECRA_LAYER_operators "dialogue;graph;scenario;sim;vocab")
 set(KECRA_LAYER_harness "agent;memory;kg;operators;scenario;motion;llm;graph;planner;perception")
 set(KECRA_LAYER_runner "harness;memory;scenario;agent;llm;render;core")
-set(KECRA_LAYER_cli "runner;harness;agent;memory;kg;operators;planner;render;motion;scenario;perception;llm")
+set(KECRA_LAYER_report "runner;harness;agent;vocab;motion;core")
+set(KECRA_LAYER_cli "report;runner;harness;agent;memory;kg;operators;planner;render;motion;scenario;perception;llm")
 set(KECRA_AGENT_MUST_NOT_REACH "scenario;operators;harness;planner")
 
 # The kecra components `target` links directly (kecra_options excluded), without the prefix.
@@ -38,7 +39,7 @@ function(_kecra_direct_components target out)
 endfunction()
 
 function(kecra_check_layers)
-  foreach(component core vocab graph llm kg sim motion dialogue scenario render perception planner agent memory operators harness runner cli)
+  foreach(component core vocab graph llm kg sim motion dialogue scenario render perception planner agent memory operators harness runner report cli)
     if(NOT TARGET kecra_${component})
       continue()
     endif()

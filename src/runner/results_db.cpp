@@ -303,8 +303,9 @@ std::vector<StoredTrial> ResultsDb::Trials(const TrialFilter& filter) {
   sqlite::Statement select(*db_,
                            "SELECT stream_key, trial_index, suite_variant, run_id, video, record, episode FROM trials"
                            " WHERE (?1 = '' OR status = ?1) AND (?2 = '' OR category = ?2) AND (?3 = '' OR mode = ?3)"
-                           " AND (?4 = '' OR stream_key = ?4) ORDER BY stream_key, trial_index");
+                           " AND (?4 = '' OR stream_key = ?4) AND (?5 < 0 OR trial_index = ?5) ORDER BY stream_key, trial_index");
   select.Bind(1, filter.status).Bind(2, filter.category).Bind(3, filter.mode).Bind(4, filter.stream_key);
+  select.Bind(5, std::int64_t{filter.trial_index});
   std::vector<StoredTrial> out;
   while (select.Step()) {
     StoredTrial t;
@@ -325,15 +326,45 @@ std::vector<StoredTrial> ResultsDb::Trials(const TrialFilter& filter) {
   return out;
 }
 
-std::vector<TrialSummary> ResultsDb::Summaries() {
-  // In the suite's order of streams (the order they were recorded in), then by trial index.
+std::vector<TrialRow> ResultsDb::Rows() {
   sqlite::Statement select(*db_,
-                           "SELECT t.suite_variant, t.category, t.mode, t.model, t.status, t.steps FROM trials t"
+                           "SELECT t.stream_key, t.suite_variant, t.category, t.mode, t.model, t.label, t.status, t.detail, t.video,"
+                           " t.trial_index, t.steps, t.fixes, t.llm_calls, t.prompt_tokens, t.completion_tokens, t.perception_tp,"
+                           " t.perception_fp, t.perception_fn, t.perception_mean_error_m, t.perception_max_error_m, t.total_s, t.run_id FROM trials t"
                            " LEFT JOIN streams s ON s.stream_key = t.stream_key ORDER BY s.rowid, t.trial_index");
-  std::vector<TrialSummary> out;
+  std::vector<TrialRow> out;
   while (select.Step()) {
-    out.push_back({select.Text(0), select.Text(1), select.Text(2), select.Text(3), select.Text(4), static_cast<int>(select.Int(5))});
+    TrialRow r;
+    r.stream_key = select.Text(0);
+    r.suite_variant = select.Text(1);
+    r.category = select.Text(2);
+    r.mode = select.Text(3);
+    r.model = select.Text(4);
+    r.label = select.Text(5);
+    r.status = select.Text(6);
+    r.detail = select.Text(7);
+    r.video = select.Text(8);
+    r.trial_index = static_cast<int>(select.Int(9));
+    r.steps = static_cast<int>(select.Int(10));
+    r.fixes = static_cast<int>(select.Int(11));
+    r.llm_calls = static_cast<int>(select.Int(12));
+    r.prompt_tokens = select.Int(13);
+    r.completion_tokens = select.Int(14);
+    r.perception_tp = static_cast<int>(select.Int(15));
+    r.perception_fp = static_cast<int>(select.Int(16));
+    r.perception_fn = static_cast<int>(select.Int(17));
+    r.perception_mean_error_m = select.Double(18);
+    r.perception_max_error_m = select.Double(19);
+    r.total_s = select.Double(20);
+    r.run_id = select.Int(21);
+    out.push_back(std::move(r));
   }
+  return out;
+}
+
+std::vector<TrialSummary> ResultsDb::Summaries() {
+  std::vector<TrialSummary> out;
+  for (const TrialRow& r : Rows()) out.push_back({r.suite_variant, r.category, r.mode, r.model, r.status, r.steps});
   return out;
 }
 

@@ -97,12 +97,12 @@ std::optional<std::string> ReadLine(int fd, std::string& buffer) {
   }
 }
 
-// A file-name-safe form of a stream key and trial index.
-std::string VideoName(const std::string& stream_key, int trial_index) {
+// A file-name-safe stem for a trial's media (its video STEM.mp4, its checkpoint images in STEM/).
+std::string MediaStem(const std::string& stream_key, int trial_index) {
   std::string name;
   for (char c : stream_key) name += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.') ? c : '_';
   name.erase(0, name.find_first_not_of('_'));  // a suite without variants: the key starts with '|'
-  return name + "_t" + std::to_string(trial_index) + ".mp4";
+  return name + "_t" + std::to_string(trial_index);
 }
 
 // ------------------------------------------------------------------ the worker process
@@ -162,11 +162,15 @@ class Worker {
       }
       bench_->UseCheckpoints(":memory:");  // a fresh store per trial keeps the worker's memory flat
       std::unique_ptr<render::VideoRecorder> recorder;
-      fs::path partial, final_video;
+      fs::path partial, final_video, images;
       if (video_ != VideoPolicy::kNone) {
-        final_video = video_dir_ / VideoName(stream.key, index);
-        partial = final_video;
-        partial.replace_extension(".partial.mp4");
+        const std::string stem = MediaStem(stream.key, index);
+        final_video = video_dir_ / (stem + ".mp4");
+        partial = video_dir_ / (stem + ".partial.mp4");
+        images = video_dir_ / stem;  // the checkpoint images, kept with the video
+        std::error_code ignored;
+        fs::remove_all(images, ignored);  // a trial re-run after a crash starts with none
+        options.image_dir = images;
         recorder = std::make_unique<render::VideoRecorder>(bench_->RendererFor(kVideoWidth, kVideoHeight), partial, 30.0 / kVideoFrameStride);
         recorder->SetCaption(stream.label + " t" + std::to_string(index));
         options.executor.on_frame = [&recorder, frame = 0](const sim::SceneState& state) mutable {
@@ -186,6 +190,7 @@ class Worker {
           if (video.empty()) video = final_video.string();
         } else {
           fs::remove(partial, ignored);
+          fs::remove_all(images, ignored);
         }
       }
       if (!WriteLine(result_fd_, json{{"type", "trial"}, {"stream", stream.key}, {"video", video}, {"result", result}}.dump())) {

@@ -405,7 +405,7 @@ bool HasVariant(const Table1& table) {
 }
 
 constexpr const char* kTable1Title = "Table 1: success rate and mean steps";
-constexpr const char* kIntervalNote =
+const char* const kIntervalNote =
     "Intervals are 95 %: Wilson score for success rates, Student t for mean steps. Steps are averaged over all "
     "trials of a cell, failed ones with the steps they took.";
 
@@ -895,6 +895,22 @@ std::string ComparisonLatex(const std::vector<NamedResults>& results, const std:
 }
 
 }  // namespace
+
+const char* const kTable1IntervalNote = kIntervalNote;
+std::vector<std::string> Table1ContextLines(const Table1& table) {
+  return ContextLines(table.context, table.models, table.reference_planner);
+}
+
+std::string ModeTitle(const std::string& mode) { return ModeLabel(mode); }
+std::string CategoryTitle(const std::string& category) { return CategoryLabel(category); }
+
+std::vector<ModelStanding> RankModels(const std::vector<NamedResults>& results) {
+  std::vector<ModelStanding> out;
+  for (const LeaderboardEntry& entry : Leaderboard(results, SetNames(results))) {
+    out.push_back({entry.model, SummarizeCell(entry.trials), entry.sets});
+  }
+  return out;
+}
 
 Interval WilsonInterval(int successes, int n, double z) {
   if (n < 0 || successes < 0 || successes > n) {

@@ -76,6 +76,19 @@ struct TrialFilter {
   std::string category;  // ("" any)
   std::string mode;      // ("" any)
   std::string stream_key;  // ("" any)
+  int trial_index = -1;    // (-1 any)
+};
+
+// The scalar columns of one stored trial (no JSON parsed): what plots and listings need.
+struct TrialRow {
+  std::string stream_key, suite_variant, category, mode, model, label, status, detail, video;
+  std::int64_t run_id = 0;  // the run that wrote it
+  int trial_index = 0;
+  int steps = 0, fixes = 0, llm_calls = 0;
+  std::int64_t prompt_tokens = 0, completion_tokens = 0;
+  int perception_tp = 0, perception_fp = 0, perception_fn = 0;
+  double perception_mean_error_m = 0.0, perception_max_error_m = 0.0;
+  double total_s = 0.0;
 };
 
 class ResultsDb {
@@ -110,6 +123,8 @@ class ResultsDb {
   // Stored trials, ordered by stream key and trial index. Throws kecra::Error for a record that
   // does not read back, naming the stream and index.
   std::vector<StoredTrial> Trials(const TrialFilter& filter = {});
+  // Every trial's scalar columns, in the suite's stream order, then by trial index.
+  std::vector<TrialRow> Rows();
   // What tables need: one summary per trial (in the suite's stream order), and the context of the runs.
   std::vector<TrialSummary> Summaries();
   TableContext Context();

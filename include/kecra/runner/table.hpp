@@ -81,6 +81,15 @@ struct Table1 {
 // Builds Table 1 from trial summaries (any order).
 Table1 BuildTable1(const std::vector<TrialSummary>& trials, const TableContext& context);
 
+// People's names of the paper's modes and categories ("KECRA (full)", "Single-arm"); others as they are.
+std::string ModeTitle(const std::string& mode);
+std::string CategoryTitle(const std::string& category);
+
+// The table's context as "Name: value" lines (source, suite and seed, revision, host, the models),
+// and the note on what its intervals are.
+std::vector<std::string> Table1ContextLines(const Table1& table);
+extern const char* const kTable1IntervalNote;
+
 enum class TableFormat { kMarkdown, kCsv, kLatex };
 // "md", "csv", "latex"; nullopt otherwise.
 std::optional<TableFormat> ParseTableFormat(const std::string& name);
@@ -95,6 +104,17 @@ struct NamedResults {
   TableContext context;
   std::vector<TrialSummary> trials;
 };
+
+// One model's standing over all its trials (every set, mode and category).
+struct ModelStanding {
+  std::string model;
+  TableCell all;                  // n, successes, rate with Wilson interval, mean steps with t interval
+  std::vector<std::string> sets;  // names of the sets holding the model
+};
+
+// Models by success rate over all their trials (highest first, ties by name); empty when the sets
+// hold fewer than two models.
+std::vector<ModelStanding> RankModels(const std::vector<NamedResults>& results);
 
 // Per-cell differences of every result set against the first (success-rate difference with
 // Newcombe's hybrid Wilson interval, mean-steps difference with Welch's interval), and, when the
