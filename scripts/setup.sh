@@ -28,6 +28,7 @@ packages=(
   libfmt-dev libspdlog-dev libcli11-dev libcpp-httplib-dev
   ffmpeg
   python3-networkx graphviz sqlite3
+  gnuplot-nox chromium chromium-driver python3-selenium
 )
 
 if [ "$(id -u)" -eq 0 ]; then sudo_cmd=(); else sudo_cmd=(sudo); fi

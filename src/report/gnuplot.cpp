@@ -54,7 +54,13 @@ Gnuplot::Gnuplot(std::string program, double timeout_s) : program_(std::move(pro
   dir_ = pattern;
   WriteWhole(dir_ / "probe.gp", "set terminal svg\nexit\n");
   std::string err;
-  const int status = RunScript(dir_ / "probe.gp", err);
+  int status = 0;
+  try {
+    status = RunScript(dir_ / "probe.gp", err);
+  } catch (const Error& e) {
+    unavailable_ = "gnuplot ('" + program_ + "') did not answer: " + e.what();
+    return;
+  }
   if (status == kExecFailed) {
     unavailable_ = "gnuplot ('" + program_ + "') could not be run; install gnuplot-nox (Debian) to get the plots";
   } else if (status != 0) {
@@ -93,7 +99,9 @@ int Gnuplot::RunScript(const fs::path& script, std::string& err) {
     if (std::chrono::steady_clock::now() > deadline) {
       kill(pid, SIGKILL);
       waitpid(pid, &status, 0);
-      throw Error("gnuplot ran past the " + std::to_string(static_cast<int>(timeout_s_)) + " s limit for one plot and was stopped");
+      std::ostringstream limit;
+      limit << timeout_s_;
+      throw Error("gnuplot ran past the " + limit.str() + " s limit for one plot and was stopped");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }

@@ -232,6 +232,47 @@ TEST_F(ReportTest, TwoDatabasesGiveATableEachAndSeriesNamedBySet) {
   EXPECT_THAT(page, Not(HasSubstr("Leaderboard of models")));  // one model in both
 }
 
+TEST_F(ReportTest, SeveralModelsGetALeaderboard) {
+  const fs::path other = CopyOfFixture("other_model.db");
+  Sql(other, "UPDATE trials SET model = 'another model', status = CASE WHEN mode = 'kecra' THEN 'goal_not_met' ELSE status END");
+  ReportOptions options = Options({kFixture, other});
+  options.failures_per_cell = 0;
+  options.trials.clear();
+  const ReportSummary s = WriteReport(options);
+  EXPECT_EQ(s.plots, 9);  // the leaderboard's plot too
+  const std::string page = ReadFile(s.page);
+  ASSERT_THAT(page, HasSubstr("Leaderboard of models"));
+  // The reference planner ranks first: the other model's kecra trials were made failures.
+  EXPECT_LT(page.find("<td>reference planner"), page.find("<td>another model"));
+}
+
+// A stand-in gnuplot (a shell script) that answers the probe and then hangs or fails.
+fs::path FakeGnuplot(const fs::path& dir, const std::string& then) {
+  const fs::path program = dir / "fake-gnuplot";
+  std::ofstream(program) << "#!/bin/sh\ncase \"$1\" in probe.gp) exit 0;; esac\n" << then << "\n";
+  fs::permissions(program, fs::perms::owner_all);
+  return program;
+}
+
+TEST_F(ReportTest, GnuplotThatHangsIsStoppedAndSaid) {
+  ReportOptions options = Options({kFixture});
+  options.gnuplot = FakeGnuplot(dir_, "sleep 30").string();
+  options.plot_timeout_s = 0.3;
+  const ReportSummary s = WriteReport(options);
+  EXPECT_EQ(s.plots, 0);
+  EXPECT_THAT(Joined(s.warnings), HasSubstr("ran past the 0.3 s limit"));
+  EXPECT_THAT(ReadFile(s.page), HasSubstr("id=\"table1-success\""));
+}
+
+TEST_F(ReportTest, GnuplotErrorsAreQuotedInTheWarnings) {
+  ReportOptions options = Options({kFixture});
+  options.gnuplot = FakeGnuplot(dir_, "echo 'line 7: undefined variable: nonsense' >&2; exit 1").string();
+  const ReportSummary s = WriteReport(options);
+  EXPECT_EQ(s.plots, 0);
+  EXPECT_THAT(Joined(s.warnings), HasSubstr("gnuplot could not draw the plot 'Success rate by category and mode"));
+  EXPECT_THAT(Joined(s.warnings), HasSubstr("undefined variable: nonsense"));
+}
+
 TEST_F(ReportTest, OptionsOutOfRangeAreRefused) {
   ReportOptions options = Options({kFixture});
   options.failures_per_cell = kMaxFailuresPerCell + 1;
