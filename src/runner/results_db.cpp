@@ -5,6 +5,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <ctime>
 #include <opencv2/core/version.hpp>
 
@@ -121,6 +122,18 @@ RunContext RunContext::Current(const std::string& command) {
 
 std::unique_ptr<ResultsDb> ResultsDb::Open(const fs::path& path, sqlite::Access access) {
   auto db = std::make_unique<sqlite::Database>(path, "results database", access);
+  // Another kind of SQLite file (a checkpoint store, a knowledge graph, an LLM cache) is refused
+  // by what it holds, before anything is written into it.
+  std::vector<std::string> tables;
+  sqlite::Statement list(*db, "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite_%' ORDER BY name");
+  while (list.Step()) tables.push_back(list.Text(0));
+  if (!tables.empty() && std::find(tables.begin(), tables.end(), kMeta) == tables.end()) {
+    throw StorageError(db->Where() + " is not a kecra results database: it holds the tables " + Abbreviated(Join(tables, ", ")) +
+                       " and no " + kMeta);
+  }
+  if (tables.empty() && access == sqlite::Access::kReadOnly) {
+    throw StorageError(db->Where() + " holds no tables: no run was ever written into it");
+  }
   db->Migrate(kMeta, kMigrations);
   return std::unique_ptr<ResultsDb>(new ResultsDb(std::move(db)));
 }

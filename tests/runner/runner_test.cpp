@@ -248,6 +248,28 @@ TEST(ResultsDbTest, OtherFilesAreRefused) {
     EXPECT_NE(std::string(e.what()).find("newer"), std::string::npos) << e.what();
   }
   EXPECT_THROW(ResultsDb::Open(dir.path() / "missing.db", sqlite::Access::kReadOnly), StorageError);
+  // Another kind of SQLite file (here shaped like a knowledge graph) is refused by what it holds,
+  // read-only or not, and left as it was.
+  {
+    sqlite::Database raw(dir.path() / "graph.db", "test");
+    raw.Exec("CREATE TABLE graph_meta(name TEXT PRIMARY KEY, value TEXT); CREATE TABLE nodes(id INTEGER PRIMARY KEY)");
+  }
+  for (const auto access : {sqlite::Access::kReadOnly, sqlite::Access::kReadWrite}) {
+    try {
+      ResultsDb::Open(dir.path() / "graph.db", access);
+      FAIL() << "a graph file opened as a results database";
+    } catch (const StorageError& e) {
+      EXPECT_NE(std::string(e.what()).find("is not a kecra results database: it holds the tables graph_meta, nodes"), std::string::npos)
+          << e.what();
+    }
+  }
+  sqlite::Database raw(dir.path() / "graph.db", "test", sqlite::Access::kReadOnly);
+  sqlite::Statement count(raw, "SELECT count(*) FROM sqlite_master WHERE type = 'table'");
+  ASSERT_TRUE(count.Step());
+  EXPECT_EQ(count.Int(0), 2);
+  // An empty SQLite file read-only: nothing was ever written into it.
+  { sqlite::Database empty(dir.path() / "empty.db", "test"); }
+  EXPECT_THROW(ResultsDb::Open(dir.path() / "empty.db", sqlite::Access::kReadOnly), StorageError);
 }
 
 TEST(ResultsDbTest, ComparableRecordsLeaveOutTimings) {
