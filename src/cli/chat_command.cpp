@@ -25,11 +25,13 @@ class ChatCommand final : public Command {
     options_.kg_file = "kecra_kg.db";
     cmd->add_option("--instruction", instruction_, "The instruction (default: asked at the prompt)");
     cmd->add_option("--thread", thread_, "Thread id in the checkpoint database (default: chat-<time>)");
-    cmd->add_option("--resume", resume_, "Resume this thread from its last checkpoint instead of starting one");
+    cmd->add_option("--resume", resume_, "Resume this thread from its last checkpoint instead of starting one")
+        ->each([this](const std::string&) { resume_given_ = true; });
     return cmd;
   }
 
   int Run() override {
+    if (resume_given_ && resume_.empty()) throw InputError("--resume needs the id of a thread in the checkpoint database");
     scenario::LoadedScenario loaded = scenario::LoadScenarioWithModel(scenario::FindScenario(options_.scenario));
     Session session = OpenSession(options_, std::move(loaded.model));
     auto& bench = session.bench;
@@ -73,6 +75,7 @@ class ChatCommand final : public Command {
  private:
   SessionOptions options_;
   std::string instruction_, thread_, resume_;
+  bool resume_given_ = false;
 };
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "kecra/core/error.hpp"
+#include "kecra/core/paths.hpp"
 #include "kecra/harness/cell.hpp"
 #include "kecra/motion/executor.hpp"
 #include "kecra/render/video.hpp"
@@ -36,11 +37,7 @@ class ExecCommand final : public Command {
     const sim::SceneModel& scene = *loaded.model;
     const scenario::Scenario& s = loaded.scenario;
 
-    std::ifstream file(poses_);
-    if (!file) throw InputError("cannot read pose file '" + poses_ + "'");
-    std::stringstream text;
-    text << file.rdbuf();
-    const motion::PoseListParse parse = motion::ParsePoseList(text.str());
+    const motion::PoseListParse parse = motion::ParsePoseList(ReadInputFile(poses_, "pose file"));
     if (!parse.ok()) {
       std::string message = "pose file '" + poses_ + "' is malformed:";
       for (const auto& issue : parse.issues) message += " " + issue.Text() + ";";

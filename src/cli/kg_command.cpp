@@ -87,7 +87,13 @@ class KgCommand final : public Command {
 
   int Run() override {
     const kg::ExportFormat format = kg::ParseExportFormat(format_);  // before the file: a bad option is named first
-    auto graph = kg::GraphStore::Open(file_, sqlite::Access::kReadOnly);
+    const auto graph = [this] {
+      try {
+        return kg::GraphStore::Open(file_, sqlite::Access::kReadOnly);
+      } catch (const StorageError& e) {
+        throw InputError(e.what());  // the file named on the command line cannot be used
+      }
+    }();
     if (stats_->parsed()) return Stats(*graph);
     if (show_->parsed()) {
       std::set<std::int64_t> seen;

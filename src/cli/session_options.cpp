@@ -48,10 +48,16 @@ Session OpenSession(const SessionOptions& o, std::unique_ptr<sim::SceneModel> sc
   llm.cache_path = o.cache_path;
   llm.cache_mode = llm::ParseCacheMode(o.cache_mode);
   llm.seed = o.llm_seed;
-  session.bench = std::make_unique<harness::Workbench>(std::move(scene), harness::ChatBackend::Open(llm), o.checkpoints);
-  if (session.cell.mode == agent::AgentMode::kKecra) {
-    session.memory = memory::OpenMemory(memory, session.bench->chat().embedder());
-    session.cell.memory = session.memory.get();
+  // The files named by the options (checkpoints, cache, graph) are bad input when they do not
+  // open: a folder, a missing folder, a file that is not SQLite or of a newer schema.
+  try {
+    session.bench = std::make_unique<harness::Workbench>(std::move(scene), harness::ChatBackend::Open(llm), o.checkpoints);
+    if (session.cell.mode == agent::AgentMode::kKecra) {
+      session.memory = memory::OpenMemory(memory, session.bench->chat().embedder());
+      session.cell.memory = session.memory.get();
+    }
+  } catch (const StorageError& e) {
+    throw InputError(e.what());
   }
   return session;
 }

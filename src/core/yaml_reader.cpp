@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "kecra/core/error.hpp"
+#include "kecra/core/paths.hpp"
 #include "kecra/core/text.hpp"
 
 namespace kecra {
@@ -32,15 +33,10 @@ YamlReader::YamlReader(std::filesystem::path path, std::string document, std::st
     : path_(std::move(path)), document_(std::move(document)), top_keys_(std::move(top_keys)) {}
 
 YAML::Node YamlReader::Parse() const {
-  std::ifstream in(path_);
-  if (!in || std::filesystem::is_directory(path_)) {
-    throw InputError(path_.string() + ": cannot open the " + document_ + " file; expected a readable YAML file");
-  }
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = ReadInputFile(path_, document_ + " file");
   std::vector<YAML::Node> documents;
   try {
-    documents = YAML::LoadAll(text.str());
+    documents = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(path_.string() + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                      ": YAML syntax error: " + e.msg + "; expected well-formed YAML");
@@ -49,10 +45,27 @@ YAML::Node YamlReader::Parse() const {
     Fail(documents[1], "a second YAML document in the " + document_ + " file", "one document per file");
   }
   const YAML::Node root = documents.empty() ? YAML::Node() : documents[0];
+  RefuseTags(root);
   if (!root.IsMap()) {
     throw InputError(path_.string() + ":1:1: the " + document_ + " is " + ShownYaml(root) + "; expected a map with keys " + top_keys_);
   }
   return root;
+}
+
+void YamlReader::RefuseTags(const YAML::Node& node) const {
+  // Untagged nodes read "?" (plain) or "!" (quoted); anything else was written by hand.
+  const std::string& tag = node.Tag();
+  if (!tag.empty() && tag != "?" && tag != "!") {
+    Fail(node, "a YAML tag (" + Abbreviated(tag) + ")", "plain values: tags are not read, so remove it");
+  }
+  if (node.IsSequence()) {
+    for (const YAML::Node& item : node) RefuseTags(item);
+  } else if (node.IsMap()) {
+    for (const auto& kv : node) {
+      RefuseTags(kv.first);
+      RefuseTags(kv.second);
+    }
+  }
 }
 
 void YamlReader::Fail(const YAML::Node& at, const std::string& what, const std::string& expected) const {

@@ -27,6 +27,12 @@ namespace {
 
 // Seeds a zones layout is drawn with when its file is loaded (a family that cannot be drawn fails to load).
 constexpr std::uint64_t kLoadCheckDraws = 8;
+// How far a listed starting height may lie below an object's resting height (into the table), and
+// above it (a stack, a drop), m.
+constexpr double kPlacementSlackZ = 0.005;
+constexpr double kMaxStartHeight = 0.5;
+// The most predicates in a goal or a step.
+constexpr std::size_t kMaxGoalPredicates = 64;
 
 std::string Display(const std::string& body_name) {
   std::string out = body_name;
@@ -666,7 +672,25 @@ Scenario LoadScenario(const std::filesystem::path& path, const sim::SceneModel& 
                  "x in [" + Cm(table.x_min) + ", " + Cm(table.x_max) + "] cm, y in [" + Cm(table.y_min) + ", " +
                      Cm(table.y_max) + "] cm");
         }
+        if (const double rest = RestingZ(scene, index); p.position.z() < rest - kPlacementSlackZ || p.position.z() > rest + kMaxStartHeight) {
+          r.Fail(pos, context + ".position z = " + Cm(p.position.z()) + " cm is " + (p.position.z() < rest ? "below" : "far above") +
+                          " the table (the object rests at z = " + Cm(rest) + " cm)",
+                 "z from " + Cm(rest - kPlacementSlackZ) + " to " + Cm(rest + kMaxStartHeight) + " cm, or [x, y] alone");
+        }
         if (value["yaw"]) p.yaw = r.Number(value["yaw"], context + ".yaw");
+        // Two objects may not start inside one another.
+        for (const Placement& other : s.layout) {
+          const sim::ObjectInfo& a = scene.objects()[static_cast<std::size_t>(index)];
+          const sim::ObjectInfo& b = scene.objects()[static_cast<std::size_t>(*scene.FindObject(other.object))];
+          const double horizontal = std::hypot(p.position.x() - other.position.x(), p.position.y() - other.position.y());
+          const double vertical = std::abs(p.position.z() - other.position.z());
+          if (horizontal < 0.5 * (a.extents.head<2>().minCoeff() + b.extents.head<2>().minCoeff()) &&
+              vertical < 0.5 * (a.extents.z() + b.extents.z())) {
+            r.Fail(pos, context + ".position puts " + Display(name) + " inside " + Display(other.object) + " (centres " + Cm(horizontal) +
+                            " cm apart)",
+                   "objects apart by at least their half sizes");
+          }
+        }
         s.layout.push_back(p);
       }
     }
@@ -675,6 +699,9 @@ Scenario LoadScenario(const std::filesystem::path& path, const sim::SceneModel& 
 
   const YAML::Node goal = r.Required(root, "goal", "the scenario", "goal: a list of predicates");
   if (!goal.IsSequence() || goal.size() == 0) r.Fail(goal, "goal is " + ShownYaml(goal), "a non-empty list of predicates");
+  if (goal.size() > kMaxGoalPredicates) {
+    r.Fail(goal, "goal lists " + std::to_string(goal.size()) + " predicates", "at most " + std::to_string(kMaxGoalPredicates) + " (docs/limits.md)");
+  }
   for (std::size_t i = 0; i < goal.size(); ++i) s.goal.push_back(ParsePredicate(r, goal[i], static_cast<int>(i), scene));
 
   if (const YAML::Node perts = root["perturbations"]; perts && !perts.IsNull()) {
@@ -722,6 +749,9 @@ Scenario LoadScenario(const std::filesystem::path& path, const sim::SceneModel& 
     if (!steps.IsSequence() || steps.size() < 2) {
       r.Fail(steps, "steps is " + ShownYaml(steps) + (steps.IsSequence() ? " of " + std::to_string(steps.size()) : ""),
              "a list of at least two predicates, one per step, in order");
+    }
+    if (steps.size() > kMaxGoalPredicates) {
+      r.Fail(steps, "steps lists " + std::to_string(steps.size()) + " steps", "at most " + std::to_string(kMaxGoalPredicates) + " (docs/limits.md)");
     }
     for (std::size_t i = 0; i < steps.size(); ++i) {
       Step step;

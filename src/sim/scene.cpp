@@ -41,9 +41,8 @@ constexpr std::array<int, 3> kDivergenceWarnings = {mjWARN_BADQPOS, mjWARN_BADQV
 
 std::unique_ptr<SceneModel> SceneModel::Load(const std::filesystem::path& mjcf_path) {
   InstallMujocoHandlers();
-  if (!std::filesystem::is_regular_file(mjcf_path)) {
-    throw InputError("scene model file '" + mjcf_path.string() +
-                     "' does not exist; pass an MJCF file (default: assets/mjcf/scene.xml)");
+  if (const std::string why = WhyNotAFile(mjcf_path); !why.empty()) {
+    throw InputError("scene model file '" + mjcf_path.string() + "' " + why + "; pass an MJCF file (default: assets/mjcf/scene.xml)");
   }
   char error[1024] = "";
   mjModel* model = mj_loadXML(mjcf_path.c_str(), nullptr, error, sizeof(error));

@@ -1,5 +1,6 @@
 // The command line as a user meets it: exit statuses, one-line errors, files written.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 
@@ -139,11 +140,16 @@ TEST(CliExecTest, VideoIsH264AndBadVideoOptionsExitTwo) {
 TEST(CliExecTest, HugeValuesAreQuotedShort) {
   const fs::path dir = TempDir();
   const fs::path poses = dir / "huge.json";
-  std::ofstream(poses) << "[[0.5, 0, 0.1, 0, 3.14, \"" << std::string(2000000, 'x') << "\", 0, 1]]";
+  std::ofstream(poses) << "[[0.5, 0, 0.1, 0, 3.14, \"" << std::string(900000, 'x') << "\", 0, 1]]";
   const auto result = RunKecra("exec default " + poses.string());
   EXPECT_EQ(result.status, 2) << result.output.substr(0, 500);
   EXPECT_LT(result.output.size(), 1000u) << result.output.substr(0, 500);
-  EXPECT_NE(result.output.find("(2000002 characters)"), std::string::npos) << result.output.substr(0, 500);
+  EXPECT_NE(result.output.find("(900002 characters)"), std::string::npos) << result.output.substr(0, 500);
+  // Over the file-size limit, the file is not read at all.
+  std::ofstream(poses) << "[[0.5, 0, 0.1, 0, 3.14, \"" << std::string(2000000, 'x') << "\", 0, 1]]";
+  const auto big = RunKecra("exec default " + poses.string());
+  EXPECT_EQ(big.status, 2) << big.output.substr(0, 500);
+  EXPECT_NE(big.output.find("the limit is 1048576 bytes"), std::string::npos) << big.output.substr(0, 500);
   // A file that is not YAML at all (one long scalar) is not quoted whole either.
   const fs::path text = dir / "notes.yaml";
   std::ofstream(text) << std::string(100000, 'y');
@@ -344,7 +350,7 @@ TEST(CliKgTest, BadGraphFilesAndMemoryOptionsFailWithOneLine) {
   fs::create_directories(dir);
   const fs::path text = dir / "notes.txt";
   { std::ofstream(text) << "not a database\n"; }
-  // Files that cannot be used as a graph: exit 1, one line naming the file.
+  // Files that cannot be used as a graph: bad input (exit 2), one line naming the file.
   const std::string unusable[] = {
       "kg stats " + text.string(),
       "kg stats " + (dir / "missing.db").string(),
@@ -354,7 +360,7 @@ TEST(CliKgTest, BadGraphFilesAndMemoryOptionsFailWithOneLine) {
   };
   for (const std::string& arguments : unusable) {
     const auto result = RunKecra(arguments);
-    EXPECT_EQ(result.status, 1) << arguments << "\n" << result.output;
+    EXPECT_EQ(result.status, 2) << arguments << "\n" << result.output;
     EXPECT_EQ(CountLines(result.output), 1) << arguments << "\n" << result.output;
     EXPECT_NE(result.output.find("knowledge graph " + dir.string()), std::string::npos) << result.output;
   }
@@ -375,6 +381,80 @@ TEST(CliKgTest, BadGraphFilesAndMemoryOptionsFailWithOneLine) {
   EXPECT_FALSE(fs::exists(dir / "missing.db"));
   EXPECT_FALSE(fs::exists(dir / "x.db"));
   fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace kecra
+
+namespace kecra {
+namespace {
+
+// What a black-box probe found accepted or misreported (issue 15), each now a clear refusal.
+class CliProbeTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = TempDir() / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  // A scenario file: the default scene with `objects` (YAML lines under scene.objects) and `goal` lines.
+  std::string Scenario(const std::string& name, const std::string& objects, const std::string& goal = "") {
+    const fs::path path = dir_ / (name + ".yaml");
+    std::ofstream(path) << "name: " << name << "\nscene:\n  objects:\n" << objects << "goal:\n"
+                        << (goal.empty() ? "  - on_top: {object: red_cube, reference: blue_cube}\n" : goal);
+    return path.string();
+  }
+  void ExpectRefused(const std::string& arguments, const std::string& expected) {
+    const auto r = RunKecra(arguments);
+    EXPECT_EQ(r.status, 2) << arguments << "\n" << r.output;
+    EXPECT_EQ(CountLines(r.output), 1) << arguments << "\n" << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << arguments << "\n" << r.output;
+  }
+  fs::path dir_;
+};
+
+TEST_F(CliProbeTest, BadCheckpointFilesAreBadInput) {
+  const std::string trial = "trial single_arm --index 0 --checkpoints ";
+  ExpectRefused(trial + dir_.string(), dir_.string());
+  ExpectRefused(trial + (dir_ / "missing" / "c.db").string(), "missing/c.db");
+  std::ofstream(dir_ / "text.db") << "not a database\n";
+  ExpectRefused(trial + (dir_ / "text.db").string(), "is not a SQLite database");
+  EXPECT_EQ(fs::file_size(dir_ / "text.db"), 15u);  // left as it was
+}
+
+TEST_F(CliProbeTest, ResumeWithoutAThreadIsRefused) {
+  ExpectRefused("chat --resume '' --checkpoints " + (dir_ / "c.db").string(), "--resume needs the id of a thread");
+}
+
+TEST_F(CliProbeTest, FifosAndDevicesAreNamedForWhatTheyAre) {
+  const fs::path fifo = dir_ / "fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // Nothing opens the fifo for reading, so nothing waits for a writer.
+  ExpectRefused("render --out " + (dir_ / "x.png").string() + " --model " + fifo.string(), "is a fifo, not a file");
+  ExpectRefused("exec default " + fifo.string(), "pose file '" + fifo.string() + "' is a fifo, not a file");
+  ExpectRefused("exec " + fifo.string() + " scenarios/poses/red_on_blue.json", "is a fifo, not a file");
+  ExpectRefused("exec default /dev/zero", "pose file '/dev/zero' is a character device, not a file");
+  ExpectRefused("exec default " + dir_.string(), "is a folder, not a file");
+}
+
+TEST_F(CliProbeTest, NonsenseLayoutsAreRefused) {
+  const std::string poses = std::string(KECRA_SOURCE_DIR) + "/scenarios/poses/red_on_blue.json";
+  ExpectRefused("exec " + Scenario("sunk", "    red_cube: {position: [0.5, 0.0, -100]}\n") + " " + poses,
+                "is below the table");
+  ExpectRefused("exec " + Scenario("sky", "    red_cube: {position: [0.5, 0.0, 1000000]}\n") + " " + poses,
+                "is far above the table");
+  ExpectRefused("exec " + Scenario("same_spot", "    red_cube: {position: [0.5, 0.0]}\n    blue_cube: {position: [0.505, 0.0]}\n") + " " +
+                    poses,
+                "puts blue cube inside red cube");
+  ExpectRefused("exec " + Scenario("tagged", "    red_cube: {position: !!python/tuple [0.5, 0.0]}\n") + " " + poses, "a YAML tag");
+  std::string goals;
+  for (int i = 0; i < 65; ++i) goals += "  - on_table: {object: red_cube}\n";
+  ExpectRefused("exec " + Scenario("many_goals", "    red_cube: {position: [0.5, 0.0]}\n", goals) + " " + poses,
+                "goal lists 65 predicates");
+  // A stack as a starting layout is fine: the red cube (5 cm) resting on the blue one.
+  const auto stacked = RunKecra("exec " + Scenario("stacked", "    blue_cube: {position: [0.5, 0.0]}\n    red_cube: {position: [0.5, 0.0, 1.091]}\n") +
+                                " " + poses);
+  EXPECT_NE(stacked.status, 2) << stacked.output;
 }
 
 }  // namespace

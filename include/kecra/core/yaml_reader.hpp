@@ -27,6 +27,8 @@ class YamlReader {
   YAML::Node Parse() const;
 
   // Throws InputError "FILE:LINE:COL: what; expected expected" at `at`'s position.
+  // Throws InputError at the first node with a YAML tag (`!!str`, `!custom`): tags are not read.
+  void RefuseTags(const YAML::Node& node) const;
   [[noreturn]] void Fail(const YAML::Node& at, const std::string& what, const std::string& expected) const;
 
   // Checks that `map` is a map whose keys are all in `allowed`, without duplicates.
