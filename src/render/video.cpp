@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
@@ -68,6 +69,17 @@ void VideoRecorder::Append(const cv::Mat& rgb, const std::string& caption) {
 void VideoRecorder::Record(const sim::SceneState& state) {
   last_rgb_ = renderer_.Render(state).rgb;
   Append(last_rgb_, caption_);
+}
+
+bool VideoRecorder::Still(const std::filesystem::path& png, double seconds) {
+  const cv::Mat bgr = cv::imread(png.string(), cv::IMREAD_COLOR);
+  if (bgr.empty()) return false;
+  cv::Mat rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  cv::resize(rgb, last_rgb_, cv::Size(renderer_.options().width, renderer_.options().height), 0, 0, cv::INTER_AREA);
+  const int frames = std::max(1, static_cast<int>(std::lround(seconds * fps_)));
+  for (int i = 0; i < frames; ++i) Append(last_rgb_, caption_);
+  return true;
 }
 
 void VideoRecorder::Hold(double seconds, const std::string& caption) {

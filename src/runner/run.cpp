@@ -180,6 +180,18 @@ class Worker {
       const harness::TrialResult result = harness::RunTrial(*bench_, request, options);
       std::string video;
       if (recorder) {
+        if (recorder->count() == 0) {
+          // Nothing was executed (e.g. a step cap in the task dialogue): the video shows the
+          // checkpoints' snapshots instead, a second each, in the order they were taken.
+          std::vector<fs::path> stills;
+          std::error_code ignored;
+          for (const auto& entry : fs::directory_iterator(images, ignored)) stills.push_back(entry.path());
+          std::sort(stills.begin(), stills.end(), [](const fs::path& a, const fs::path& b) {
+            const std::string x = a.filename().string(), y = b.filename().string();
+            return x.size() != y.size() ? x.size() < y.size() : x < y;  // confirm_tasks_2 before confirm_tasks_10
+          });
+          for (const fs::path& still : stills) recorder->Still(still, 1.0);
+        }
         recorder->Hold(1.5, stream.label + " t" + std::to_string(index) + ": " + harness::TrialStatusName(result.status));
         recorder->Close();
         const bool keep = video_ == VideoPolicy::kAll || result.status != harness::TrialStatus::kSuccess;

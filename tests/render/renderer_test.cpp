@@ -5,8 +5,13 @@
 
 #include <cmath>
 #include <thread>
+#include <unistd.h>
+
+#include <filesystem>
 
 #include "kecra/core/error.hpp"
+#include "kecra/render/image_io.hpp"
+#include "kecra/render/video.hpp"
 
 namespace kecra::render {
 namespace {
@@ -135,6 +140,37 @@ TEST(RendererOptionsTest, ZeroResolutionIsRejected) {
   RenderOptions bad_samples{640, 360};
   bad_samples.msaa_samples = 99;
   EXPECT_THROW(Renderer::Create(*scene, bad_samples), InputError);
+}
+
+}  // namespace
+}  // namespace kecra::render
+
+namespace kecra::render {
+namespace {
+
+// A still (a checkpoint snapshot of another size) goes into the video scaled, for its seconds.
+TEST(VideoRecorderTest, StillsAreScaledIntoTheVideoForTheirSeconds) {
+  auto scene = sim::SceneModel::LoadDefault();
+  const sim::SceneState state(*scene);
+  auto small = Renderer::Create(*scene, {320, 240});
+  auto large = Renderer::Create(*scene, {640, 360});
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("kecra_video_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  WriteRgb(dir / "still.png", large->Render(state).rgb);
+  {
+    VideoRecorder recorder(*small, dir / "v.mp4", 15.0);
+    recorder.Record(state);
+    EXPECT_EQ(recorder.count(), 1);
+    EXPECT_TRUE(recorder.Still(dir / "still.png", 1.0));
+    EXPECT_EQ(recorder.count(), 16);
+    EXPECT_FALSE(recorder.Still(dir / "missing.png", 1.0));
+    EXPECT_EQ(recorder.count(), 16);
+    recorder.Hold(0.2, "done");
+    EXPECT_EQ(recorder.count(), 19);
+    EXPECT_EQ(recorder.codec(), "h264");
+  }
+  EXPECT_GT(std::filesystem::file_size(dir / "v.mp4"), 1000u);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

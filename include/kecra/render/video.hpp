@@ -26,6 +26,9 @@ class VideoRecorder {
   void SetCaption(std::string caption) { caption_ = std::move(caption); }
   // Renders the world now and appends the frame.
   void Record(const sim::SceneState& state);
+  // Appends the image in the PNG file `png` (a checkpoint snapshot), scaled to the video's size,
+  // for `seconds`, with the current caption; false (nothing appended) when it cannot be read.
+  bool Still(const std::filesystem::path& png, double seconds);
   // Appends the last frame again for `seconds` with `caption` (e.g. "... goal_not_met"), so the
   // video ends on its verdict. Nothing when no frame was recorded.
   void Hold(double seconds, const std::string& caption);
