@@ -21,8 +21,15 @@ void InitCurlOnce() {
   std::call_once(once, [] { curl_global_init(CURL_GLOBAL_DEFAULT); });
 }
 
+// Appends to the attempt's body up to kMaxResponseBytes; past it, stops the transfer (libcurl
+// sees a short write) and marks the attempt oversize.
 std::size_t AppendBody(char* data, std::size_t size, std::size_t count, void* user) {
-  static_cast<std::string*>(user)->append(data, size * count);
+  auto* attempt = static_cast<HttpAttempt*>(user);
+  if (attempt->body.size() + size * count > kMaxResponseBytes) {
+    attempt->oversize = true;
+    return 0;
+  }
+  attempt->body.append(data, size * count);
   return size * count;
 }
 
@@ -146,7 +153,7 @@ HttpAttempt HttpJsonClient::PostOnce(const std::string& url, const std::string& 
   curl_easy_setopt(curl, CURLOPT_POSTFIELDSIZE_LARGE, static_cast<curl_off_t>(payload.size()));
   curl_easy_setopt(curl, CURLOPT_HTTPHEADER, headers);
   curl_easy_setopt(curl, CURLOPT_WRITEFUNCTION, AppendBody);
-  curl_easy_setopt(curl, CURLOPT_WRITEDATA, &attempt.body);
+  curl_easy_setopt(curl, CURLOPT_WRITEDATA, &attempt);
   curl_easy_setopt(curl, CURLOPT_HEADERFUNCTION, ReadHeader);
   curl_easy_setopt(curl, CURLOPT_HEADERDATA, &attempt);
   curl_easy_setopt(curl, CURLOPT_ERRORBUFFER, error_buffer);
@@ -220,6 +227,11 @@ HttpJsonAnswer HttpJsonClient::Post(const std::string& endpoint, const nlohmann:
   const double latency_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+  if (last.oversize) {
+    throw LlmError(LlmErrorKind::kMalformedResponse,
+                   "the LLM server at " + base_url_ + " answered " + endpoint + " with more than " + std::to_string(kMaxResponseBytes) +
+                       " bytes (docs/limits.md); the answer was not read");
+  }
   if (last.curl_code != CURLE_OK) {
     const std::string after = " (" + AttemptsText(attempts) + ")";
     if (last.curl_code == CURLE_OPERATION_TIMEDOUT) {
@@ -265,6 +277,8 @@ HttpJsonAnswer HttpJsonClient::Post(const std::string& endpoint, const nlohmann:
                    where + " rejected the request (" + code + "): " + server_says, http_status);
   }
   HttpJsonAnswer answer;
+  // The key never gets further than the transport: a server that echoes it gets it stored as ***.
+  last.body = Scrub(std::move(last.body));
   answer.body = nlohmann::json::parse(last.body, nullptr, /*allow_exceptions=*/false);
   if (answer.body.is_discarded() || !answer.body.is_object()) {
     std::string prefix = Scrub(last.body.substr(0, 120));

@@ -23,12 +23,17 @@ struct HttpJsonAnswer {
 };
 
 // What one attempt produced.
+// The most bytes of one answer read from a server (docs/limits.md): a chat answer of the Table 1
+// prompts is a few KB, an embeddings batch a few hundred KB.
+inline constexpr std::size_t kMaxResponseBytes = 16u << 20;
+
 struct HttpAttempt {
   int curl_code = 0;  // CURLcode; 0 = an HTTP answer arrived
   std::string curl_message;
   long status = 0;  // HTTP status, 0 without an answer
   std::string body;
   std::optional<double> retry_after_s;  // from retry-after-ms or Retry-After
+  bool oversize = false;                 // the body passed kMaxResponseBytes and was cut off
 };
 
 // Sends JSON to {base_url}/{endpoint}; thread safe.

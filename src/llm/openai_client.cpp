@@ -109,14 +109,9 @@ OpenAiChatModel::~OpenAiChatModel() = default;
 
 std::string OpenAiChatModel::Describe() const { return "openai(" + client_->base_url() + ")"; }
 
-ChatResponse OpenAiChatModel::Complete(const ChatRequest& request) {
-  request.Validate();
-  const detail::HttpJsonAnswer answer = client_->Post(kChatEndpoint, ChatRequestBody(request));
-  const nlohmann::json& body = answer.body;
-  const std::string& url = client_->base_url();
-  if (!body.contains("choices") || !body["choices"].is_array() || body["choices"].empty()) {
-    throw Malformed(url, kChatEndpoint, "no \"choices\" array (body starts '" +
-                                            body.dump().substr(0, 120) + "')");
+ChatResponse ParseChatCompletion(const nlohmann::json& body, const ChatRequest& request, const std::string& url) {
+  if (!body.is_object() || !body.contains("choices") || !body["choices"].is_array() || body["choices"].empty()) {
+    throw Malformed(url, kChatEndpoint, "no \"choices\" array (body starts '" + body.dump().substr(0, 120) + "')");
   }
   const nlohmann::json& choice = body["choices"][0];
   if (!choice.is_object() || !choice.contains("message") || !choice["message"].is_object()) {
@@ -132,26 +127,27 @@ ChatResponse OpenAiChatModel::Complete(const ChatRequest& request) {
   if (choice.contains("finish_reason") && choice["finish_reason"].is_string()) {
     response.finish_reason = choice["finish_reason"].get<std::string>();
   }
-  response.model = body.contains("model") && body["model"].is_string()
-                       ? body["model"].get<std::string>()
-                       : request.model;
+  response.model = body.contains("model") && body["model"].is_string() ? body["model"].get<std::string>() : request.model;
   response.usage = ReadUsage(body);
-  response.latency_s = answer.latency_s;
-  response.attempts = answer.attempts;
-
   if (response.finish_reason == "length") {
     throw LlmError(LlmErrorKind::kTruncated,
-                   "model '" + request.model + "' stopped at the token limit (finish_reason "
-                   "\"length\", max_tokens " +
-                       (request.max_tokens ? std::to_string(*request.max_tokens) : "unset") +
-                       ", " + std::to_string(response.usage.completion_tokens) +
-                       " tokens generated): the answer is incomplete");
+                   "model '" + request.model + "' stopped at the token limit (finish_reason \"length\", max_tokens " +
+                       (request.max_tokens ? std::to_string(*request.max_tokens) : "unset") + ", " +
+                       std::to_string(response.usage.completion_tokens) + " tokens generated): the answer is incomplete");
   }
   if (IsBlank(response.text)) {
     throw LlmError(LlmErrorKind::kEmptyAnswer,
-                   "model '" + request.model + "' returned an empty answer (finish_reason \"" +
-                       response.finish_reason + "\")");
+                   "model '" + request.model + "' returned an empty answer (finish_reason \"" + response.finish_reason + "\")");
   }
+  return response;
+}
+
+ChatResponse OpenAiChatModel::Complete(const ChatRequest& request) {
+  request.Validate();
+  const detail::HttpJsonAnswer answer = client_->Post(kChatEndpoint, ChatRequestBody(request));
+  ChatResponse response = ParseChatCompletion(answer.body, request, client_->base_url());
+  response.latency_s = answer.latency_s;
+  response.attempts = answer.attempts;
   return response;
 }
 

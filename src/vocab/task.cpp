@@ -88,7 +88,8 @@ TaskListParse ParseTaskList(std::string_view answer) {
       parse.errors.push_back(label + " is not a JSON object");
       continue;
     }
-    for (const auto& [key, value] : item.items()) {
+    for (const auto& entry : item.items()) {
+      const std::string& key = entry.key();  // not a structured binding: lambdas cannot capture those in C++17
       if (std::none_of(std::begin(kTaskKeys), std::end(kTaskKeys), [&](const char* k) { return key == k; })) {
         parse.errors.push_back(label + " has an unknown field \"" + key + "\"");
       }

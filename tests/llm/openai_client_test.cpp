@@ -425,3 +425,41 @@ TEST(RetryHelpersTest, ServerMessagesAreFoundInTheUsualShapes) {
 
 }  // namespace
 }  // namespace kecra::llm
+
+namespace kecra::llm {
+namespace {
+
+// A server that echoes the key into its answer: the answer comes back with *** in its place.
+TEST(OpenAiChatModelTest, TheKeyIsScrubbedFromAnswers) {
+  testing::FakeOpenAiServer server;
+  server.Script({{200, testing::ChatAnswerBody(std::string("{\"tasks\": [], \"note\": \"your key is ") + kTestKey + "\"}", "stop", 5, 5), {}, false}});
+  OpenAiChatModel model(FastConfig(server.base_url()));
+  ChatRequest request;
+  request.model = "gpt-4o";
+  request.messages = {{Role::kUser, "hello"}};
+  const ChatResponse response = model.Complete(request);
+  EXPECT_EQ(response.text.find(kTestKey), std::string::npos) << response.text;
+  EXPECT_NE(response.text.find("your key is ***"), std::string::npos) << response.text;
+}
+
+// An answer over the size limit is not read: a malformed response naming the limit.
+TEST(OpenAiChatModelTest, AnAnswerOverTheSizeLimitIsRefused) {
+  testing::FakeOpenAiServer server;
+  server.Script({{200, testing::ChatAnswerBody(std::string(detail::kMaxResponseBytes + 10, 'x'), "stop", 5, 5), {}, false}});
+  OpenAiConfig config = FastConfig(server.base_url());
+  config.total_timeout = std::chrono::seconds(30);  // 16 MiB over loopback
+  OpenAiChatModel model(config);
+  ChatRequest request;
+  request.model = "gpt-4o";
+  request.messages = {{Role::kUser, "hello"}};
+  try {
+    model.Complete(request);
+    FAIL() << "a 16 MiB answer was read";
+  } catch (const LlmError& e) {
+    EXPECT_EQ(e.kind(), LlmErrorKind::kMalformedResponse);
+    EXPECT_NE(std::string(e.what()).find("more than 16777216 bytes"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace kecra::llm
