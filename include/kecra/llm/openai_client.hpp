@@ -9,6 +9,8 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "kecra/llm/chat_model.hpp"
 #include "kecra/llm/embedder.hpp"
 
@@ -59,6 +61,12 @@ struct OpenAiConfig {
   // URL is OpenAI's API. (Calls made without a key fail with LlmErrorKind::kAuth instead.)
   void RequireKey() const;
 };
+
+// The answer in a chat-completions response body (`choices[0].message.content`, the finish
+// reason, the model, the usage; latency and attempts left 0). Throws LlmError: kMalformedResponse
+// (naming `url` and what is missing) for a body that is not one, kTruncated for finish_reason
+// "length", kEmptyAnswer for a blank answer.
+ChatResponse ParseChatCompletion(const nlohmann::json& body, const ChatRequest& request, const std::string& url);
 
 // Chat completions from an OpenAI-compatible server.
 class OpenAiChatModel final : public ChatModel {
