@@ -29,6 +29,7 @@ packages=(
   ffmpeg
   python3-networkx graphviz sqlite3
   gnuplot-nox chromium chromium-driver python3-selenium
+  clang libclang-rt-14-dev
 )
 
 if [ "$(id -u)" -eq 0 ]; then sudo_cmd=(); else sudo_cmd=(sudo); fi

@@ -1,6 +1,7 @@
 #include "kecra/agent/state.hpp"
 
 #include "kecra/core/error.hpp"
+#include "kecra/core/json_numbers.hpp"
 
 namespace kecra::agent {
 namespace {
@@ -74,7 +75,9 @@ void to_json(json& j, const AgentState& s) {
 }
 
 void from_json(const json& j, AgentState& s) {
-  const int version = j.value("state_version", 1);
+  if (!j.is_object()) throw Error(std::string("the agent state cannot be read: it is ") + j.type_name() + ", not an object");
+  RequireRecordNumbers(j, "the agent state");
+  const int version = j.contains("state_version") && j["state_version"].is_number_integer() ? j["state_version"].get<int>() : 1;
   if (version != kAgentStateVersion) {
     throw Error("the agent state has layout version " + std::to_string(version) + "; this kecra reads version " +
                 std::to_string(kAgentStateVersion) + " (the thread was written by another version: start a new thread)");

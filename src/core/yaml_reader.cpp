@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -32,19 +34,79 @@ std::string ShownYaml(const YAML::Node& node) {
 YamlReader::YamlReader(std::filesystem::path path, std::string document, std::string top_keys)
     : path_(std::move(path)), document_(std::move(document)), top_keys_(std::move(top_keys)) {}
 
+namespace {
+
+// The 1-based line where a second YAML document starts in `text`, if one does: a "---" line after
+// content, or content (or "---") after a "..." line. Blank lines, comments and directives are not content.
+std::optional<int> SecondDocumentLine(const std::string& text) {
+  const auto marker = [](const std::string& line, const char* three) {
+    return line.compare(0, 3, three) == 0 && (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+  };
+  bool content = false, ended = false;
+  int number = 0;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::string line = text.substr(start, end - start);
+    start = end + 1;
+    ++number;
+    if (marker(line, "---")) {
+      if (content || ended) return number;
+      content = true;  // the first document's explicit start; what follows on the line is its content
+      continue;
+    }
+    if (marker(line, "...")) {
+      ended = true;
+      continue;
+    }
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#' || (first == 0 && line[0] == '%')) continue;
+    if (ended) return number;
+    content = true;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 YAML::Node YamlReader::Parse() const {
   const std::string text = ReadInputFile(path_, document_ + " file");
-  std::vector<YAML::Node> documents;
+  // yaml-cpp 0.7 can loop for minutes on malformed UTF-8 and on control characters (both found by
+  // fuzz_yaml_files), which YAML does not allow either: refuse them first.
+  std::optional<std::size_t> bad = FirstInvalidUtf8(text);
+  const auto control = std::find_if(text.begin(), text.end(), [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return (u < 0x20 && u != '\t' && u != '\n' && u != '\r') || u == 0x7F;
+  });
+  if (control != text.end() && (!bad || static_cast<std::size_t>(control - text.begin()) < *bad)) {
+    bad = static_cast<std::size_t>(control - text.begin());
+  }
+  if (bad) {
+    const std::size_t line_start = text.rfind('\n', *bad == 0 ? 0 : *bad - 1);
+    const std::size_t line = static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(*bad), '\n')) + 1;
+    const std::size_t column = line_start == std::string::npos || *bad == 0 ? *bad + 1 : *bad - line_start;
+    char hex[8];
+    std::snprintf(hex, sizeof(hex), "0x%02X", static_cast<unsigned char>(text[*bad]));
+    throw InputError(path_.string() + ":" + std::to_string(line) + ":" + std::to_string(column) + ": byte " + hex +
+                     (control != text.end() && static_cast<std::size_t>(control - text.begin()) == *bad ? " is a control character"
+                                                                                                          : " is not UTF-8") +
+                     "; expected a UTF-8 text file");
+  }
+  // One document per file. YAML::LoadAll can loop forever on malformed input (yaml-cpp 0.7, found
+  // by fuzz_yaml_files), so the first document is read by YAML::Load and the markers of another
+  // one are found in the text: "---" or "..." at the start of a line end a document wherever they
+  // stand.
+  if (const std::optional<int> second = SecondDocumentLine(text)) {
+    throw InputError(path_.string() + ":" + std::to_string(*second) + ":1: a second YAML document in the " + document_ +
+                     " file; expected one document per file");
+  }
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(text);
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(path_.string() + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                      ": YAML syntax error: " + e.msg + "; expected well-formed YAML");
   }
-  if (documents.size() > 1) {
-    Fail(documents[1], "a second YAML document in the " + document_ + " file", "one document per file");
-  }
-  const YAML::Node root = documents.empty() ? YAML::Node() : documents[0];
   RefuseTags(root);
   if (!root.IsMap()) {
     throw InputError(path_.string() + ":1:1: the " + document_ + " is " + ShownYaml(root) + "; expected a map with keys " + top_keys_);

@@ -1,6 +1,7 @@
 #include "kecra/harness/trial_result.hpp"
 
 #include "kecra/core/error.hpp"
+#include "kecra/core/json_numbers.hpp"
 
 namespace kecra::harness {
 
@@ -48,6 +49,7 @@ void to_json(json& j, const TrialResult& r) {
 }
 
 void from_json(const json& j, TrialResult& r) {
+  RequireRecordNumbers(j, "the trial record");
   try {
     r.label = j.at("label").get<std::string>();
     r.thread_id = j.at("thread_id").get<std::string>();

@@ -97,7 +97,7 @@ PoseListParse ParsePoseList(std::string_view json_text) {
   nlohmann::json document;
   try {
     document = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // a syntax error, or a number out of range (1e400)
     parse.issues.push_back({PoseIssueKind::kNotJson, -1, std::nullopt, 0, {}, e.what()});
     return parse;
   }

@@ -93,6 +93,20 @@ TEST(AgentStateTest, AnUnreadableStateIsRefusedWithTheReason) {
   j = FilledState();
   j.erase("executions");
   EXPECT_THROW(j.get<AgentState>(), Error);
+  // Not an object at all, or a version that is not a number (found by fuzz_stored_records).
+  EXPECT_THROW(nlohmann::json("a string").get<AgentState>(), Error);
+  j = FilledState();
+  j["state_version"] = "3";
+  EXPECT_THROW(j.get<AgentState>(), Error);
+  // A float where an integer is read, beyond the integer's range: an error, not undefined behaviour.
+  j = FilledState();
+  j["steps"] = 1.2e20;
+  try {
+    j.get<AgentState>();
+    FAIL() << "no exception";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("the number at '/steps' is out of range"), std::string::npos) << e.what();
+  }
   j = FilledState();
   j["mode"] = "telepathy";
   try {

@@ -38,6 +38,17 @@ TEST(TextTest, WordsTrimLowerJoin) {
   EXPECT_EQ(Join({}, "; "), "");
 }
 
+TEST(TextTest, FirstInvalidUtf8FindsTheFirstBadByte) {
+  EXPECT_EQ(FirstInvalidUtf8("plain ascii\n"), std::nullopt);
+  EXPECT_EQ(FirstInvalidUtf8("caf\xC3\xA9 \xE2\x80\x94 \xF0\x9F\x98\x80"), std::nullopt);  // é, an em dash, an emoji
+  EXPECT_EQ(FirstInvalidUtf8("ab\xFF" "cd"), 2u);
+  EXPECT_EQ(FirstInvalidUtf8("\x80"), 0u);                // a stray continuation byte
+  EXPECT_EQ(FirstInvalidUtf8("x\xC0\xAF"), 1u);          // an overlong '/'
+  EXPECT_EQ(FirstInvalidUtf8("\xED\xA0\x80"), 0u);      // a surrogate
+  EXPECT_EQ(FirstInvalidUtf8("ok\xE2\x80"), 2u);         // truncated at the end
+  EXPECT_EQ(FirstInvalidUtf8("\xF4\x90\x80\x80"), 0u);  // above U+10FFFF
+}
+
 TEST(UnitsTest, CentimetresAndDegreesForPeople) {
   EXPECT_EQ(Cm(0.0312), "3.1");
   EXPECT_EQ(Cm(-0.005), "-0.5");

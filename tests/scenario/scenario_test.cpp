@@ -125,6 +125,14 @@ TEST(ScenarioLoadTest, UnknownObjectNamesFileLineAndName) {
 
 TEST(ScenarioLoadTest, YamlSyntaxErrorNamesFileAndLine) { ExpectError("syntax_error.yaml", 4, {"YAML syntax error"}); }
 
+// A file that is not UTF-8 is refused at its first bad byte: yaml-cpp looped for minutes on this
+// 35-byte file (found by fuzz_yaml_files).
+TEST(ScenarioLoadTest, FileThatIsNotUtf8IsRefusedAtItsFirstBadByte) {
+  ExpectError("not_utf8.yaml", 1, {"byte 0xFF is not UTF-8"});
+  EXPECT_NE(ErrorOf("not_utf8.yaml").find("not_utf8.yaml:1:2:"), std::string::npos) << ErrorOf("not_utf8.yaml");
+  ExpectError("control_character.yaml", 2, {"byte 0x01 is a control character"});
+}
+
 TEST(ScenarioLoadTest, BadValuesAreRejected) {
   ExpectError("bad_frame.yaml", 3, {"unknown frame 'robot'", "world, left_arm, right_arm, camera"});
   ExpectError("min_above_max.yaml", 7, {"min 0.2 > max 0.1"});

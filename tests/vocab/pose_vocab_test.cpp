@@ -73,6 +73,8 @@ TEST(PoseVocabularyTest, ParsingNamesThePoseAndTheValue) {
   EXPECT_EQ(parse.issues[1].Text(), "pose 2: arm must be 0 (right) or 1 (left), got 3");
   EXPECT_EQ(parse.issues[2].Text(), "pose 3: gripper must be 0 (open) or 1 (closed), got 0.5");
   EXPECT_EQ(ParsePoseList("{").issues.at(0).kind, PoseIssueKind::kNotJson);
+  // A number too large for a double is an issue, not an exception (found by fuzz_pose_list).
+  EXPECT_EQ(ParsePoseList("[[0.5, 0, -6e701170, 0, 3.14, 0, 0, 1]]").issues.at(0).kind, PoseIssueKind::kNotJson);
   EXPECT_EQ(ParsePoseList("{\"poses\": 3}").issues.at(0).Text(),
             "the pose list must be a JSON array of [x, y, z, roll, pitch, yaw, arm, gripper] arrays, got number");
 }

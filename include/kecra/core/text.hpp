@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,6 +18,9 @@ std::string Trim(std::string_view text);
 std::vector<std::string> Words(std::string_view text);
 // `items` joined with `separator`.
 std::string Join(const std::vector<std::string>& items, std::string_view separator = ", ");
+// The offset of the first byte of `text` that is not part of well-formed UTF-8 (an overlong form,
+// a surrogate, a stray continuation byte, a truncated sequence); nullopt when all of it is.
+std::optional<std::size_t> FirstInvalidUtf8(std::string_view text);
 // The most characters of an input value a message quotes (docs/limits.md).
 inline constexpr std::size_t kMaxQuoted = 120;
 // `text` for a message: as it is when at most `max` bytes, else its first `max` bytes and

@@ -1,0 +1,2 @@
+#ÿÿÿÿe:
+  ,camtarm and the pup: 24
