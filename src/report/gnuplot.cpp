@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "kecra/core/error.hpp"
+#include "kecra/core/paths.hpp"
 #include "kecra/core/text.hpp"
 
 namespace kecra::report {
@@ -19,12 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadWhole(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
+// What gnuplot wrote (a picture, its messages); a plot of several MB is already absurd.
+constexpr std::uintmax_t kMaxPlotBytes = 64u << 20;
 
 void WriteWhole(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -105,7 +102,7 @@ int Gnuplot::RunScript(const fs::path& script, std::string& err) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  err = ReadWhole(err_path);
+  err = fs::exists(err_path) ? ReadInputFile(err_path, "gnuplot's messages", kMaxPlotBytes) : "";
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
@@ -133,7 +130,7 @@ std::string Gnuplot::Draw(const PlotSpec& plot, PlotFormat format) {
     throw Error("gnuplot could not draw the plot '" + plot.title + "' (exit status " + std::to_string(status) + "): " +
                 Abbreviated(Trim(err), 400));
   }
-  std::string picture = ReadWhole(dir_ / output);
+  std::string picture = ReadInputFile(dir_ / output, "plot", kMaxPlotBytes);
   for (const PlotData& data : plot.data) fs::remove(dir_ / data.name, ignored);
   fs::remove(dir_ / output, ignored);
   fs::remove(script_path, ignored);
