@@ -41,7 +41,6 @@ struct ResultSet {
 struct SeriesKey {
   std::string set, variant, mode;
   bool operator<(const SeriesKey& o) const { return std::tie(set, variant, mode) < std::tie(o.set, o.variant, o.mode); }
-  bool operator==(const SeriesKey& o) const { return std::tie(set, variant, mode) == std::tie(o.set, o.variant, o.mode); }
 };
 
 // Every trial of every set, with the series and categories in the page's order.
@@ -496,7 +495,7 @@ std::vector<fs::path> CheckpointImages(const fs::path& video) {
 class TrialWriter {
  public:
   TrialWriter(PageWriter& page, const ReportOptions& options, ReportSummary& summary)
-      : page_(page), options_(options), summary_(summary), media_dir_(MediaDirOf(options.out)) {}
+      : page_(page), summary_(summary), media_dir_(MediaDirOf(options.out)) {}
 
   void Write(const ResultSet& set, const runner::StoredTrial& stored, bool several_sets) {
     const harness::TrialResult& r = stored.result;
@@ -628,7 +627,6 @@ class TrialWriter {
   void Warn(const std::string& warning) { summary_.warnings.push_back(warning); }
 
   PageWriter& page_;
-  const ReportOptions& options_;
   ReportSummary& summary_;
   fs::path media_dir_;
 };
