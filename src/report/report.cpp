@@ -306,7 +306,7 @@ PlotSpec FailurePlot(const Collected& c) {
   for (const auto& [status, name] : harness::kTrialStatusNames) {
     if (status == harness::TrialStatus::kSuccess) continue;
     for (const auto& [key, rows] : c.cells) {
-      if (std::any_of(rows.begin(), rows.end(), [&](const TrialRow* r) { return r->status == name; })) {
+      if (std::any_of(rows.begin(), rows.end(), [status_name = name](const TrialRow* r) { return r->status == status_name; })) {
         statuses.push_back(name);
         break;
       }
