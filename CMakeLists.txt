@@ -12,7 +12,8 @@ endif()
 option(KECRA_WERROR "Treat compiler warnings as errors" OFF)
 option(KECRA_BUILD_TESTS "Build the test suite" ON)
 option(KECRA_BUILD_BENCH "Build the benchmarks under bench/" ON)
-option(KECRA_FUZZ "Build the libFuzzer targets under fuzz/ (clang; every target with AddressSanitizer and UBSan)" OFF)
+option(KECRA_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (clang or GCC; scripts/sanitize.sh)" OFF)
+option(KECRA_FUZZ "Build the libFuzzer targets under fuzz/ (clang; implies KECRA_SANITIZE and adds fuzzer coverage)" OFF)
 set(KECRA_SKIP_COMPONENTS "" CACHE STRING "Components (folders under src/ and tests/) left out of this build, e.g. \"llm;perception\"")
 set(KECRA_GL_BACKEND "osmesa" CACHE STRING "Off-screen OpenGL backend: osmesa (CPU, default) or egl (GPU or surfaceless Mesa)")
 set_property(CACHE KECRA_GL_BACKEND PROPERTY STRINGS osmesa egl)
@@ -26,8 +27,15 @@ if(KECRA_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "KECRA_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
   endif()
-  # Coverage for the fuzzer and both sanitizers in every kecra object; undefined behaviour aborts.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fsanitize=fuzzer-no-link -fno-omit-frame-pointer -g)
+  # libFuzzer's coverage in every kecra object. Executables other than the fuzz targets (the
+  # tests, kecra) link without libFuzzer: the AddressSanitizer runtime has do-nothing weak
+  # definitions of the coverage callbacks, so one build folder gives both (scripts/sanitize.sh).
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(KECRA_SANITIZE OR KECRA_FUZZ)
+  # Both sanitizers in every kecra object and executable; undefined behaviour aborts, like an
+  # AddressSanitizer report, instead of printing and going on.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
