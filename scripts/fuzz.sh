@@ -22,7 +22,8 @@ while [ $# -gt 0 ]; do
     *) targets+=("$1"); shift ;;
   esac
 done
-all=(fuzz_pose_list fuzz_task_list fuzz_llm_bodies fuzz_reference_planner fuzz_yaml_files fuzz_stored_records)
+all=(fuzz_pose_list fuzz_task_list fuzz_llm_bodies fuzz_reference_planner fuzz_yaml_files fuzz_stored_records
+     fuzz_operator_feedback)
 [ ${#targets[@]} -gt 0 ] || targets=("${all[@]}")
 
 build="$here/build-fuzz"
