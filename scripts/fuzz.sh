@@ -1,23 +1,27 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (fuzz/, clang with AddressSanitizer and UBSan) into build-fuzz/ and
-# runs each one, starting from its seed corpus under fuzz/corpus/ (copied to a scratch folder, so
-# the tree is not written). Each run is bounded by --time seconds or --runs inputs; a crash, a
-# sanitizer report, a leak or an input slower than --input-timeout seconds fails the script, with
-# the reproducing input kept under build-fuzz/findings/TARGET/.
-# Usage: scripts/fuzz.sh [--time SECONDS | --runs N] [--input-timeout SECONDS] [TARGET ...]
+# Builds the libFuzzer targets (fuzz/, clang with AddressSanitizer and UBSan) into build-fuzz/, or
+# into the folder --build names, and runs each one, starting from its seed corpus under
+# fuzz/corpus/ (copied to a scratch folder, so the tree is not written). Each run is bounded by
+# --time seconds or --runs inputs; a crash, a sanitizer report, a leak or an input slower than
+# --input-timeout seconds fails the script, with the reproducing input kept under
+# BUILD/findings/TARGET/. A folder it configures anew gets neither tests nor benchmarks; one that
+# exists keeps its settings (build-asan from scripts/sanitize.sh holds the targets already).
+# Usage: scripts/fuzz.sh [--build DIR] [--time SECONDS | --runs N] [--input-timeout SECONDS] [TARGET ...]
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="$here/build-fuzz"
 time_s=30
 runs=""
 input_timeout=10
 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
+    --build) build="$(realpath -m "$2")"; shift 2 ;;
     --time) time_s="$2"; shift 2 ;;
     --runs) runs="$2"; shift 2 ;;
     --input-timeout) input_timeout="$2"; shift 2 ;;
-    -h|--help) sed -n '2,7p' "$0" | sed 's/^# //'; exit 0 ;;
+    -h|--help) sed -n '2,9p' "$0" | sed 's/^# //'; exit 0 ;;
     -*) echo "fuzz.sh: unknown option $1" >&2; exit 2 ;;
     *) targets+=("$1"); shift ;;
   esac
@@ -26,9 +30,10 @@ all=(fuzz_pose_list fuzz_task_list fuzz_llm_bodies fuzz_reference_planner fuzz_y
      fuzz_operator_feedback)
 [ ${#targets[@]} -gt 0 ] || targets=("${all[@]}")
 
-build="$here/build-fuzz"
+new_folder=()
+[ -f "$build/CMakeCache.txt" ] || new_folder=(-DKECRA_BUILD_TESTS=OFF -DKECRA_BUILD_BENCH=OFF)
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-  -DKECRA_FUZZ=ON -DKECRA_BUILD_TESTS=OFF -DKECRA_BUILD_BENCH=OFF > /dev/null
+  -DKECRA_FUZZ=ON "${new_folder[@]}" > /dev/null
 cmake --build "$build" -j"$(nproc)" --target "${targets[@]}"
 
 export KECRA_DATA_DIR="$here"
