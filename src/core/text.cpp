@@ -34,7 +34,9 @@ std::vector<std::string> Words(std::string_view text) {
 
 std::string Abbreviated(std::string_view text, std::size_t max) {
   if (text.size() <= max) return std::string(text);
-  return std::string(text.substr(0, max)) + "... (" + std::to_string(text.size()) + " characters)";
+  std::size_t cut = max;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // never inside a UTF-8 character
+  return std::string(text.substr(0, cut)) + "... (" + std::to_string(text.size()) + " characters)";
 }
 
 std::string Join(const std::vector<std::string>& items, std::string_view separator) {
@@ -70,6 +72,19 @@ std::optional<std::size_t> FirstInvalidUtf8(std::string_view text) {
     i += length;
   }
   return std::nullopt;
+}
+
+std::string ValidUtf8(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  while (!text.empty()) {
+    const std::optional<std::size_t> bad = FirstInvalidUtf8(text);
+    out.append(text.substr(0, bad.value_or(text.size())));
+    if (!bad) break;
+    out += "\xEF\xBF\xBD";  // U+FFFD REPLACEMENT CHARACTER for the byte
+    text.remove_prefix(*bad + 1);
+  }
+  return out;
 }
 
 }  // namespace kecra

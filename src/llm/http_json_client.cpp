@@ -81,24 +81,22 @@ std::string AttemptsText(int attempts) {
 
 std::string ServerErrorMessage(const std::string& body) {
   const nlohmann::json json = nlohmann::json::parse(body, nullptr, /*allow_exceptions=*/false);
+  std::string message;
   if (json.is_object()) {
-    if (json.contains("error")) {
-      const nlohmann::json& error = json["error"];
-      if (error.is_object() && error.contains("message") && error["message"].is_string()) {
-        return error["message"].get<std::string>();
-      }
-      if (error.is_string()) return error.get<std::string>();
-    }
-    if (json.contains("message") && json["message"].is_string()) {
-      return json["message"].get<std::string>();
-    }
-    if (json.contains("detail")) {
-      return json["detail"].is_string() ? json["detail"].get<std::string>() : json["detail"].dump();
+    const nlohmann::json* error = json.contains("error") ? &json["error"] : nullptr;
+    if (error && error->is_object() && error->contains("message") && (*error)["message"].is_string()) {
+      message = (*error)["message"].get<std::string>();
+    } else if (error && error->is_string()) {
+      message = error->get<std::string>();
+    } else if (json.contains("message") && json["message"].is_string()) {
+      message = json["message"].get<std::string>();
+    } else if (json.contains("detail")) {
+      message = json["detail"].is_string() ? json["detail"].get<std::string>() : json["detail"].dump();
     }
   }
-  std::string prefix = Trim(body.substr(0, 200));
-  if (prefix.empty()) return "(empty body)";
-  return body.size() > 200 ? prefix + "..." : prefix;
+  if (message.empty()) message = Trim(body);
+  if (message.empty()) return "(empty body)";
+  return ValidUtf8(Abbreviated(message, 200));  // a server may send anything, of any length
 }
 
 std::optional<double> ParseRetryAfter(const std::string& value) {
@@ -123,12 +121,13 @@ HttpJsonClient::HttpJsonClient(OpenAiConfig config)
 
 std::string HttpJsonClient::Scrub(std::string text) const {
   const std::string& key = config_.api_key;
-  if (key.empty()) return text;
-  for (auto at = text.find(key); at != std::string::npos; at = text.find(key, at)) {
-    text.replace(at, key.size(), "***");
+  if (!key.empty()) {
+    for (auto at = text.find(key); at != std::string::npos; at = text.find(key, at)) text.replace(at, key.size(), "***");
   }
   return text;
 }
+
+std::string HttpJsonClient::Clean(const std::string& text) const { return ValidUtf8(Scrub(text)); }
 
 HttpAttempt HttpJsonClient::PostOnce(const std::string& url, const std::string& payload) const {
   HttpAttempt attempt;
@@ -197,6 +196,81 @@ std::chrono::milliseconds HttpJsonClient::Backoff(int retry,
   return std::chrono::milliseconds(static_cast<std::int64_t>(std::llround(ms * factor)));
 }
 
+// What one attempt of Post came to when it was not a usable answer.
+struct HttpJsonClient::AttemptFailure {
+  LlmErrorKind kind;
+  std::string message;  // for the user, naming the server and the endpoint
+  std::string short_message;  // for the call's fault record
+  int http_status = 0;
+  bool retryable = false;
+};
+
+std::optional<HttpJsonClient::AttemptFailure> HttpJsonClient::Judge(HttpAttempt& attempt, const std::string& endpoint, int attempts,
+                                                                   nlohmann::json& body) const {
+  const std::string after = " (" + AttemptsText(attempts) + ")";
+  if (attempt.oversize) {
+    return AttemptFailure{LlmErrorKind::kMalformedResponse,
+                          "the LLM server at " + base_url_ + " answered " + endpoint + " with more than " + std::to_string(kMaxResponseBytes) +
+                              " bytes (docs/limits.md); the answer was not read",
+                          "an answer over " + std::to_string(kMaxResponseBytes) + " bytes", static_cast<int>(attempt.status), false};
+  }
+  if (attempt.curl_code != CURLE_OK) {
+    const std::string curl_says = Clean(attempt.curl_message);
+    const bool retryable = config_.retry.retry_transport_errors && IsTransportRetryable(attempt.curl_code);
+    if (attempt.curl_code == CURLE_OPERATION_TIMEDOUT) {
+      return AttemptFailure{LlmErrorKind::kTimeout,
+                            "the LLM server at " + base_url_ + " did not answer " + endpoint + " in time (connect timeout " +
+                                std::to_string(config_.connect_timeout.count()) + " ms, total timeout " +
+                                std::to_string(config_.total_timeout.count()) + " ms)" + after + ": " + curl_says,
+                            curl_says, 0, retryable};
+    }
+    return AttemptFailure{LlmErrorKind::kUnreachable,
+                          "cannot reach the LLM server at " + base_url_ + " (" + endpoint + "): " + curl_says + after +
+                              "; is it running and is the base URL right?",
+                          curl_says, 0, retryable};
+  }
+  const long status = attempt.status;
+  const int http_status = static_cast<int>(status);
+  if (status < 200 || status >= 300) {
+    const std::string server_says = Clean(ServerErrorMessage(attempt.body));
+    const std::string where = "the LLM server at " + base_url_ + " (" + endpoint + ")";
+    const std::string code = "HTTP " + std::to_string(status);
+    const std::string short_message = code + ": " + server_says;
+    const bool retryable = IsRetryableStatus(status);
+    if (status == 401 || status == 403) {
+      return AttemptFailure{LlmErrorKind::kAuth, where + " refused the credentials (" + code + "): " + server_says + "; check OPENAI_API_KEY",
+                            short_message, http_status, false};
+    }
+    if (status == 429) {
+      return AttemptFailure{LlmErrorKind::kRateLimited, where + " is rate limiting (" + code + ", " + AttemptsText(attempts) + "): " + server_says,
+                            short_message, http_status, true};
+    }
+    if (status == 408) {
+      return AttemptFailure{LlmErrorKind::kTimeout, where + " timed out (" + code + ", " + AttemptsText(attempts) + "): " + server_says,
+                            short_message, http_status, true};
+    }
+    if (retryable) {
+      return AttemptFailure{LlmErrorKind::kServer, where + " failed (" + code + ", " + AttemptsText(attempts) + "): " + server_says,
+                            short_message, http_status, true};
+    }
+    return AttemptFailure{LlmErrorKind::kBadRequest, where + " rejected the request (" + code + "): " + server_says, short_message,
+                          http_status, false};
+  }
+  // The key never gets further than the transport: a server that echoes it gets it stored as ***.
+  attempt.body = Scrub(std::move(attempt.body));
+  body = nlohmann::json::parse(attempt.body, nullptr, /*allow_exceptions=*/false);
+  if (body.is_discarded() || !body.is_object()) {
+    // Bytes that are not JSON in a 2xx answer were garbled on the way (a proxy, a dropped
+    // stream): the same request is sent again, as for a 5xx.
+    const std::string prefix = ValidUtf8(Abbreviated(attempt.body, 120));
+    return AttemptFailure{LlmErrorKind::kMalformedResponse,
+                          "the LLM server at " + base_url_ + " answered " + endpoint + " with something that is not a JSON object (HTTP " +
+                              std::to_string(status) + ", " + std::to_string(attempt.body.size()) + " bytes" + after + "): '" + prefix + "'",
+                          "not JSON (" + std::to_string(attempt.body.size()) + " bytes): '" + ValidUtf8(Abbreviated(attempt.body, 60)) + "'", http_status, true};
+  }
+  return std::nullopt;
+}
+
 HttpJsonAnswer HttpJsonClient::Post(const std::string& endpoint, const nlohmann::json& body) {
   const std::string url = base_url_ + "/" + endpoint;
   if (config_.api_key.empty() && config_.IsOpenAiApi()) {
@@ -206,91 +280,25 @@ HttpJsonAnswer HttpJsonClient::Post(const std::string& endpoint, const nlohmann:
   const std::string payload = body.dump();
   const auto start = std::chrono::steady_clock::now();
   const int max_attempts = std::max(1, config_.retry.max_attempts);
-  HttpAttempt last;
-  int attempts = 0;
-  for (;;) {
-    ++attempts;
-    last = PostOnce(url, payload);
-    if (last.curl_code == CURLE_OK && last.status >= 200 && last.status < 300) break;
-    const bool retryable = last.curl_code == CURLE_OK
-                               ? IsRetryableStatus(last.status)
-                               : config_.retry.retry_transport_errors &&
-                                     IsTransportRetryable(last.curl_code);
-    if (!retryable || attempts >= max_attempts) break;
-    const std::chrono::milliseconds wait = Backoff(attempts, last.retry_after_s);
-    Log().warn("LLM call {} failed ({}); retry {} of {} in {} ms", url,
-               last.curl_code == CURLE_OK ? "HTTP " + std::to_string(last.status)
-                                          : Scrub(last.curl_message),
-               attempts, max_attempts - 1, wait.count());
+  HttpJsonAnswer answer;
+  for (int attempts = 1;; ++attempts) {
+    HttpAttempt attempt = PostOnce(url, payload);
+    const std::optional<AttemptFailure> failure = Judge(attempt, endpoint, attempts, answer.body);
+    if (!failure) {
+      answer.attempts = attempts;
+      answer.latency_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return answer;
+    }
+    answer.faults.push_back({attempts, failure->kind, failure->http_status, Abbreviated(failure->short_message, 200), 0.0});
+    if (!failure->retryable || attempts >= max_attempts) {
+      throw LlmError(failure->kind, failure->message, failure->http_status, std::move(answer.faults));
+    }
+    const std::chrono::milliseconds wait = Backoff(attempts, attempt.retry_after_s);
+    answer.faults.back().wait_s = static_cast<double>(wait.count()) / 1000.0;
+    Log().warn("LLM call {} failed ({}); retry {} of {} in {} ms", url, answer.faults.back().message, attempts, max_attempts - 1,
+               wait.count());
     std::this_thread::sleep_for(wait);
   }
-  const double latency_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  if (last.oversize) {
-    throw LlmError(LlmErrorKind::kMalformedResponse,
-                   "the LLM server at " + base_url_ + " answered " + endpoint + " with more than " + std::to_string(kMaxResponseBytes) +
-                       " bytes (docs/limits.md); the answer was not read");
-  }
-  if (last.curl_code != CURLE_OK) {
-    const std::string after = " (" + AttemptsText(attempts) + ")";
-    if (last.curl_code == CURLE_OPERATION_TIMEDOUT) {
-      throw LlmError(LlmErrorKind::kTimeout,
-                     "the LLM server at " + base_url_ + " did not answer " + endpoint +
-                         " in time (connect timeout " + std::to_string(config_.connect_timeout.count()) +
-                         " ms, total timeout " + std::to_string(config_.total_timeout.count()) +
-                         " ms)" + after + ": " + Scrub(last.curl_message));
-    }
-    throw LlmError(LlmErrorKind::kUnreachable,
-                   "cannot reach the LLM server at " + base_url_ + " (" + endpoint + "): " +
-                       Scrub(last.curl_message) + after + "; is it running and is the base URL right?");
-  }
-  const long status = last.status;
-  if (status < 200 || status >= 300) {
-    const std::string server_says = Scrub(ServerErrorMessage(last.body));
-    const std::string where = "the LLM server at " + base_url_ + " (" + endpoint + ")";
-    const std::string code = "HTTP " + std::to_string(status);
-    const int http_status = static_cast<int>(status);
-    if (status == 401 || status == 403) {
-      throw LlmError(LlmErrorKind::kAuth,
-                     where + " refused the credentials (" + code + "): " + server_says +
-                         "; check OPENAI_API_KEY",
-                     http_status);
-    }
-    if (status == 429) {
-      throw LlmError(LlmErrorKind::kRateLimited,
-                     where + " is rate limiting (" + code + ", " + AttemptsText(attempts) +
-                         "): " + server_says,
-                     http_status);
-    }
-    if (status == 408) {
-      throw LlmError(LlmErrorKind::kTimeout,
-                     where + " timed out (" + code + ", " + AttemptsText(attempts) + "): " + server_says,
-                     http_status);
-    }
-    if (IsRetryableStatus(status)) {
-      throw LlmError(LlmErrorKind::kServer,
-                     where + " failed (" + code + ", " + AttemptsText(attempts) + "): " + server_says,
-                     http_status);
-    }
-    throw LlmError(LlmErrorKind::kBadRequest,
-                   where + " rejected the request (" + code + "): " + server_says, http_status);
-  }
-  HttpJsonAnswer answer;
-  // The key never gets further than the transport: a server that echoes it gets it stored as ***.
-  last.body = Scrub(std::move(last.body));
-  answer.body = nlohmann::json::parse(last.body, nullptr, /*allow_exceptions=*/false);
-  if (answer.body.is_discarded() || !answer.body.is_object()) {
-    std::string prefix = Scrub(last.body.substr(0, 120));
-    throw LlmError(LlmErrorKind::kMalformedResponse,
-                   "the LLM server at " + base_url_ + " answered " + endpoint +
-                       " with something that is not a JSON object (HTTP " + std::to_string(status) +
-                       ", " + std::to_string(last.body.size()) + " bytes): '" + prefix + "'",
-                   static_cast<int>(status));
-  }
-  answer.attempts = attempts;
-  answer.latency_s = latency_s;
-  return answer;
 }
 
 }  // namespace kecra::llm::detail

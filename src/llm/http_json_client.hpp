@@ -8,9 +8,11 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "kecra/llm/llm_error.hpp"
 #include "kecra/llm/openai_client.hpp"
 
 namespace kecra::llm::detail {
@@ -20,6 +22,7 @@ struct HttpJsonAnswer {
   nlohmann::json body;
   int attempts = 0;        // HTTP attempts made, >= 1
   double latency_s = 0.0;  // wall time including the waits between attempts, s
+  std::vector<LlmFault> faults;  // the attempts that failed before this answer (retried)
 };
 
 // What one attempt produced.
@@ -50,11 +53,18 @@ class HttpJsonClient {
   const std::string& base_url() const { return base_url_; }
 
  private:
+  struct AttemptFailure;
   HttpAttempt PostOnce(const std::string& url, const std::string& payload) const;
+  // What `attempt` (number `attempts` of a call to `endpoint`) came to: nothing for a 2xx JSON
+  // object, which is parsed into `body` (with the key scrubbed), else why it failed and whether
+  // the same request may be sent again.
+  std::optional<AttemptFailure> Judge(HttpAttempt& attempt, const std::string& endpoint, int attempts, nlohmann::json& body) const;
   // Wait before retry number `retry` (1 = the first retry).
   std::chrono::milliseconds Backoff(int retry, const std::optional<double>& retry_after_s);
   // `text` with every occurrence of the API key replaced by "***".
   std::string Scrub(std::string text) const;
+  // Scrub(text) with bytes that are not UTF-8 replaced (U+FFFD): server text fit for records.
+  std::string Clean(const std::string& text) const;
 
   OpenAiConfig config_;
   std::string base_url_;
@@ -63,7 +73,8 @@ class HttpJsonClient {
 };
 
 // The message an OpenAI-compatible server put in an error body ({"error":{"message":..}},
-// {"error":".."}, {"message":..} or {"detail":..}), else the body's first 200 characters.
+// {"error":".."}, {"message":..} or {"detail":..}), else the body; at most 200 bytes (core's
+// Abbreviated), with bytes that are not UTF-8 replaced.
 std::string ServerErrorMessage(const std::string& body);
 
 // Seconds to wait from the value of a Retry-After header: a number of seconds or an HTTP date.

@@ -6,6 +6,7 @@
 
 #include "http_json_client.hpp"
 #include "kecra/core/error.hpp"
+#include "kecra/core/text.hpp"
 #include "kecra/llm/llm_error.hpp"
 #include "kecra/llm/request_json.hpp"
 
@@ -111,7 +112,7 @@ std::string OpenAiChatModel::Describe() const { return "openai(" + client_->base
 
 ChatResponse ParseChatCompletion(const nlohmann::json& body, const ChatRequest& request, const std::string& url) {
   if (!body.is_object() || !body.contains("choices") || !body["choices"].is_array() || body["choices"].empty()) {
-    throw Malformed(url, kChatEndpoint, "no \"choices\" array (body starts '" + body.dump().substr(0, 120) + "')");
+    throw Malformed(url, kChatEndpoint, "no \"choices\" array (body starts '" + Abbreviated(body.dump(), 120) + "')");
   }
   const nlohmann::json& choice = body["choices"][0];
   if (!choice.is_object() || !choice.contains("message") || !choice["message"].is_object()) {
@@ -144,10 +145,17 @@ ChatResponse ParseChatCompletion(const nlohmann::json& body, const ChatRequest& 
 
 ChatResponse OpenAiChatModel::Complete(const ChatRequest& request) {
   request.Validate();
-  const detail::HttpJsonAnswer answer = client_->Post(kChatEndpoint, ChatRequestBody(request));
-  ChatResponse response = ParseChatCompletion(answer.body, request, client_->base_url());
+  detail::HttpJsonAnswer answer = client_->Post(kChatEndpoint, ChatRequestBody(request));
+  ChatResponse response;
+  try {
+    response = ParseChatCompletion(answer.body, request, client_->base_url());
+  } catch (const LlmError& e) {  // the last attempt's answer was not a usable one: a fault too
+    answer.faults.push_back({answer.attempts, e.kind(), e.http_status(), Abbreviated(e.what(), 200), 0.0});
+    throw LlmError(e.kind(), e.what(), e.http_status(), std::move(answer.faults));
+  }
   response.latency_s = answer.latency_s;
   response.attempts = answer.attempts;
+  response.faults = std::move(answer.faults);
   return response;
 }
 

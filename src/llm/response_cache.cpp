@@ -5,6 +5,7 @@
 #include "kecra/core/enum_names.hpp"
 #include "kecra/core/error.hpp"
 #include "kecra/core/sqlite.hpp"
+#include "kecra/core/text.hpp"
 #include "kecra/llm/llm_error.hpp"
 #include "kecra/llm/request_json.hpp"
 
@@ -42,7 +43,7 @@ std::string Preview(const std::string& text, std::size_t length = 60) {
   for (char& c : preview) {
     if (c == '\n' || c == '\r' || c == '\t') c = ' ';
   }
-  return text.size() > length ? preview + "..." : preview;
+  return ValidUtf8(text.size() > length ? preview + "..." : preview);
 }
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {

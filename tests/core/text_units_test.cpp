@@ -49,6 +49,17 @@ TEST(TextTest, FirstInvalidUtf8FindsTheFirstBadByte) {
   EXPECT_EQ(FirstInvalidUtf8("\xF4\x90\x80\x80"), 0u);  // above U+10FFFF
 }
 
+TEST(TextTest, ValidUtf8ReplacesBadBytesAndAbbreviatedNeverSplitsACharacter) {
+  EXPECT_EQ(ValidUtf8("plain"), "plain");
+  EXPECT_EQ(ValidUtf8("a\xff" "b\xc3"), "a\xEF\xBF\xBD" "b\xEF\xBF\xBD");
+  EXPECT_EQ(ValidUtf8("caf\xc3\xa9"), "caf\xc3\xa9");
+  EXPECT_FALSE(FirstInvalidUtf8(ValidUtf8("\xed\xa0\x80 \xc0\xaf")).has_value());
+  const std::string accents = "\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9";  // 4 characters, 8 bytes
+  const std::string cut = Abbreviated(accents, 3);
+  EXPECT_EQ(cut, "\xc3\xa9... (8 characters)");
+  EXPECT_FALSE(FirstInvalidUtf8(cut).has_value());
+}
+
 TEST(UnitsTest, CentimetresAndDegreesForPeople) {
   EXPECT_EQ(Cm(0.0312), "3.1");
   EXPECT_EQ(Cm(-0.005), "-0.5");

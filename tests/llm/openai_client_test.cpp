@@ -256,7 +256,51 @@ TEST(OpenAiChatModelTest, MalformedJsonIsAClearError) {
   const LlmError error = ExpectLlmError([&] { model.Complete(SimpleRequest()); });
   EXPECT_EQ(error.kind(), LlmErrorKind::kMalformedResponse);
   EXPECT_NE(std::string(error.what()).find("not a JSON object"), std::string::npos) << error.what();
-  EXPECT_EQ(server.request_count(), 1);  // not retried
+  EXPECT_EQ(server.request_count(), 3);  // bytes garbled on the way: sent again, as for a 5xx
+  ASSERT_EQ(error.faults().size(), 3u);
+  for (const LlmFault& fault : error.faults()) EXPECT_EQ(fault.kind, LlmErrorKind::kMalformedResponse);
+}
+
+TEST(OpenAiChatModelTest, RetriedFaultsAreRecordedWithTheAnswer) {
+  FakeOpenAiServer server;
+  server.Script({{503, R"({"error":{"message":"overloaded"}})", {}, false},
+                 {429, R"({"error":{"message":"slow down"}})", {{"retry-after-ms", "5"}}, false},
+                 {200, "<html>proxy</html>", {}, false},
+                 {200, ChatAnswerBody("fourth time"), {}, false}});
+  OpenAiConfig config = FastConfig(server.base_url());
+  config.retry.max_attempts = 4;
+  OpenAiChatModel model(config);
+  const ChatResponse response = model.Complete(SimpleRequest());
+  EXPECT_EQ(response.text, "fourth time");
+  EXPECT_EQ(response.attempts, 4);
+  ASSERT_EQ(response.faults.size(), 3u);
+  EXPECT_EQ(response.faults[0].kind, LlmErrorKind::kServer);
+  EXPECT_EQ(response.faults[0].http_status, 503);
+  EXPECT_EQ(response.faults[0].attempt, 1);
+  EXPECT_NE(response.faults[0].message.find("overloaded"), std::string::npos) << response.faults[0].message;
+  EXPECT_GT(response.faults[0].wait_s, 0.0);
+  EXPECT_EQ(response.faults[1].kind, LlmErrorKind::kRateLimited);
+  EXPECT_DOUBLE_EQ(response.faults[1].wait_s, 0.005);  // the server's retry-after-ms
+  EXPECT_EQ(response.faults[2].kind, LlmErrorKind::kMalformedResponse);
+  EXPECT_EQ(response.faults[2].attempt, 3);
+  // A fault record reads back as it was written.
+  const LlmFault copy = json(response.faults[1]).get<LlmFault>();
+  EXPECT_EQ(json(copy), json(response.faults[1]));
+  EXPECT_THROW(json({{"attempt", 1}, {"kind", "bogus"}, {"http_status", 0}, {"message", ""}, {"wait_s", 0}}).get<LlmFault>(), Error);
+}
+
+TEST(OpenAiChatModelTest, ACallThatFailsForGoodCarriesEveryFault) {
+  FakeOpenAiServer server;
+  server.Script({{500, R"({"error":{"message":"boom"}})", {}, false},
+                 {200, R"({"no_choices": true})", {}, false}});
+  OpenAiChatModel model(FastConfig(server.base_url()));
+  const LlmError error = ExpectLlmError([&] { model.Complete(SimpleRequest()); });
+  EXPECT_EQ(error.kind(), LlmErrorKind::kMalformedResponse);  // a JSON object that is no answer: not sent again
+  ASSERT_EQ(error.faults().size(), 2u);
+  EXPECT_EQ(error.faults()[0].kind, LlmErrorKind::kServer);
+  EXPECT_EQ(error.faults()[1].kind, LlmErrorKind::kMalformedResponse);
+  EXPECT_EQ(error.faults()[1].attempt, 2);
+  EXPECT_EQ(server.request_count(), 2);
 }
 
 TEST(OpenAiChatModelTest, JsonWithoutChoicesIsMalformed) {
@@ -421,6 +465,11 @@ TEST(RetryHelpersTest, ServerMessagesAreFoundInTheUsualShapes) {
   EXPECT_EQ(detail::ServerErrorMessage(R"({"detail":"m4"})"), "m4");
   EXPECT_EQ(detail::ServerErrorMessage("<html>Bad Gateway</html>"), "<html>Bad Gateway</html>");
   EXPECT_EQ(detail::ServerErrorMessage(""), "(empty body)");
+  // Anything a server sends becomes text fit for a JSON record: bounded and UTF-8.
+  EXPECT_EQ(detail::ServerErrorMessage("<html>\xff\x01</html>"), "<html>\xEF\xBF\xBD\x01</html>");
+  const std::string long_message = detail::ServerErrorMessage(std::string(100000, 'x'));
+  EXPECT_LT(long_message.size(), 260u);
+  EXPECT_NE(long_message.find("(100000 characters)"), std::string::npos) << long_message;
 }
 
 }  // namespace

@@ -21,10 +21,14 @@ std::string Join(const std::vector<std::string>& items, std::string_view separat
 // The offset of the first byte of `text` that is not part of well-formed UTF-8 (an overlong form,
 // a surrogate, a stray continuation byte, a truncated sequence); nullopt when all of it is.
 std::optional<std::size_t> FirstInvalidUtf8(std::string_view text);
+// `text` with each byte that is not part of well-formed UTF-8 replaced by U+FFFD, so that text
+// from outside (a server's error body) can go into JSON records.
+std::string ValidUtf8(std::string_view text);
 // The most characters of an input value a message quotes (docs/limits.md).
 inline constexpr std::size_t kMaxQuoted = 120;
-// `text` for a message: as it is when at most `max` bytes, else its first `max` bytes and
-// "... (N characters)", so that a huge value never becomes a huge message.
+// `text` for a message: as it is when at most `max` bytes, else its first `max` bytes (fewer, so
+// as not to split a UTF-8 character) and "... (N characters)", so that a huge value never
+// becomes a huge message.
 std::string Abbreviated(std::string_view text, std::size_t max = kMaxQuoted);
 
 }  // namespace kecra

@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "kecra/llm/llm_error.hpp"
+
 namespace kecra::llm {
 
 // Author of a chat message, as in OpenAI's API.
@@ -79,6 +81,7 @@ struct ChatResponse {
   TokenUsage usage;
   double latency_s = 0.0;  // wall time of this call, s (a cache hit is fast)
   int attempts = 0;        // HTTP attempts made (0 for a cache hit)
+  std::vector<LlmFault> faults;  // the attempts that failed before the answer came (retried)
   bool from_cache = false;
 };
 
