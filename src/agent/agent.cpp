@@ -11,6 +11,7 @@
 #include "kecra/perception/description.hpp"
 #include "kecra/perception/lexicon.hpp"
 #include "kecra/render/image_io.hpp"
+#include "kecra/vocab/answer.hpp"
 
 namespace kecra::agent {
 namespace {
@@ -118,13 +119,30 @@ class KecraAgent::Nodes {
     request.temperature = config_.temperature;
     request.seed = config_.seed;
     request.response_format = llm::ResponseFormat::JsonObject();
-    const llm::ChatResponse response = [&] {
+    LlmCall call;
+    call.node = node;
+    call.messages = messages;
+    try {
       const StageTimer timer(Stage::kPlanner);
-      return parts_.chat->Complete(request);
-    }();
-    state.llm_calls.push_back({node, messages, response.text, response.finish_reason, response.usage.prompt_tokens,
-                               response.usage.completion_tokens, response.latency_s, response.from_cache});
-    return response.text;
+      llm::ChatResponse response = parts_.chat->Complete(request);
+      call.answer = vocab::KeptAnswer(std::move(response.text));  // bounded wherever it goes next
+      call.finish_reason = std::move(response.finish_reason);
+      call.prompt_tokens = response.usage.prompt_tokens;
+      call.completion_tokens = response.usage.completion_tokens;
+      call.latency_s = response.latency_s;
+      call.from_cache = response.from_cache;
+      call.attempts = response.attempts;
+      call.faults = std::move(response.faults);
+    } catch (const llm::LlmError& e) {  // recorded with its faults, then the node ends the episode
+      call.error = e.kind();
+      call.error_message = e.what();
+      call.attempts = static_cast<int>(e.faults().size());
+      call.faults = e.faults();
+      state.llm_calls.push_back(std::move(call));
+      throw;
+    }
+    state.llm_calls.push_back(call);
+    return call.answer;
   }
 
   static void Visit(AgentState& state, const char* node, std::string outcome) {
@@ -149,7 +167,8 @@ class KecraAgent::Nodes {
   // Parses and validates a pose answer; returns the problems (empty: valid) and stores the poses.
   std::vector<vocab::PoseIssue> CheckPoses(AgentState& state, const std::string& answer) {
     const auto extracted = vocab::ExtractJson(answer);
-    const vocab::PoseListParse parse = vocab::ParsePoseList(extracted ? extracted->dump() : answer);
+    // An answer over the bound is refused whole, even when a pose list could be found in it.
+    const vocab::PoseListParse parse = vocab::ParsePoseList(extracted && !vocab::AnswerTooLong(answer) ? extracted->dump() : answer);
     std::vector<vocab::PoseIssue> issues = parse.issues;
     if (issues.empty()) issues = executor_.Validate(*parts_.world, parse.poses);
     if (issues.empty()) state.poses = parse.poses;
@@ -183,12 +202,7 @@ class KecraAgent::Nodes {
       messages.push_back({llm::Role::kUser, prompts_.Render("task_reask.user", {{"previous_answer", state.task_reask->answer},
                                                                                 {"errors", Section(state.task_reask->errors)}})});
     }
-    std::string answer;
-    try {
-      answer = Call(state, kPlanTasks, messages);
-    } catch (const llm::LlmError& e) {
-      return Finish(state, EpisodeStatus::kLlmError, e.what());
-    }
+    const std::string answer = Call(state, kPlanTasks, messages);
     const vocab::TaskListParse parse = vocab::ParseTaskList(answer);
     if (!parse.ok()) {
       Visit(state, kPlanTasks, std::to_string(parse.errors.size()) + " problems in the task list");
@@ -264,12 +278,7 @@ class KecraAgent::Nodes {
 
   NodeResult GeneratePoses(AgentState& state, const json*) {
     const std::vector<llm::ChatMessage> messages = PoseMessages(state);
-    std::string answer;
-    try {
-      answer = Call(state, kGeneratePoses, messages);
-    } catch (const llm::LlmError& e) {
-      return Finish(state, EpisodeStatus::kLlmError, e.what());
-    }
+    const std::string answer = Call(state, kGeneratePoses, messages);
     ++state.steps;
     state.fixes_this_round = 0;
     state.pose_conversation = messages;
@@ -287,12 +296,7 @@ class KecraAgent::Nodes {
     const std::string previous = messages.back().content;
     messages.push_back({llm::Role::kUser, prompts_.Render("pose_fix.user", {{"previous_answer", previous},
                                                                             {"errors", Section(Texts(state.pose_issues))}})});
-    std::string answer;
-    try {
-      answer = Call(state, kPoseFix, messages);
-    } catch (const llm::LlmError& e) {
-      return Finish(state, EpisodeStatus::kLlmError, e.what());
-    }
+    const std::string answer = Call(state, kPoseFix, messages);
     ++state.fixes;
     ++state.fixes_this_round;
     state.pose_fix_events.push_back({state.pose_round, Texts(state.pose_issues)});
@@ -348,12 +352,7 @@ class KecraAgent::Nodes {
         {llm::Role::kUser, prompts_.Render("prompt_only.user", {{"demonstrations", DemonstrationsSection(config_.demonstrations)},
                                                                 {"environment", state.environment},
                                                                 {"instruction", state.instruction}})}};
-    std::string answer;
-    try {
-      answer = Call(state, kPromptOnly, messages);
-    } catch (const llm::LlmError& e) {
-      return Finish(state, EpisodeStatus::kLlmError, e.what());
-    }
+    const std::string answer = Call(state, kPromptOnly, messages);
     state.steps = 1;
     state.pose_issues = CheckPoses(state, answer);
     Visit(state, kPromptOnly, state.pose_issues.empty() ? "valid" : std::to_string(state.pose_issues.size()) + " problems");
@@ -384,7 +383,14 @@ KecraAgent::KecraAgent(AgentParts parts, AgentConfig config, PromptLibrary promp
   nodes_ = std::make_unique<Nodes>(parts_, config_, prompts_);
   Nodes* n = nodes_.get();
   const auto bind = [n](NodeResult (Nodes::*fn)(AgentState&, const json*)) {
-    return graph::TypedNode<AgentState>([n, fn](AgentState& state, const json* answer) { return (n->*fn)(state, answer); });
+    return graph::TypedNode<AgentState>([n, fn](AgentState& state, const json* answer) {
+      try {
+        return (n->*fn)(state, answer);
+      } catch (const llm::LlmError& e) {  // a model or embedding call failed for good: the episode ends
+        state.llm_error = e.kind();
+        return Nodes::Finish(state, EpisodeStatus::kLlmError, e.what());
+      }
+    });
   };
   const std::string end = graph::kEnd;
   if (config_.mode == AgentMode::kPromptOnly) {

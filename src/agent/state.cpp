@@ -19,8 +19,41 @@ Enum EnumFrom(const json& j, const char* field, const EnumName<Enum> (&table)[N]
 }  // namespace
 
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(NodeVisit, node, steps, outcome)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(LlmCall, node, messages, answer, finish_reason, prompt_tokens, completion_tokens, latency_s,
-                                   from_cache)
+void to_json(json& j, const LlmCall& c) {
+  j = {{"node", c.node},
+       {"messages", c.messages},
+       {"answer", c.answer},
+       {"finish_reason", c.finish_reason},
+       {"prompt_tokens", c.prompt_tokens},
+       {"completion_tokens", c.completion_tokens},
+       {"latency_s", c.latency_s},
+       {"from_cache", c.from_cache},
+       {"attempts", c.attempts},
+       {"faults", c.faults}};
+  if (c.error) {
+    j["error"] = llm::LlmErrorKindName(*c.error);
+    j["error_message"] = c.error_message;
+  }
+}
+// Records written before faults were recorded (results schema 1) have no attempts, faults or error.
+void from_json(const json& j, LlmCall& c) {
+  c.node = j.at("node").get<std::string>();
+  c.messages = j.at("messages").get<std::vector<llm::ChatMessage>>();
+  c.answer = j.at("answer").get<std::string>();
+  c.finish_reason = j.at("finish_reason").get<std::string>();
+  c.prompt_tokens = j.at("prompt_tokens").get<std::int64_t>();
+  c.completion_tokens = j.at("completion_tokens").get<std::int64_t>();
+  c.latency_s = j.at("latency_s").get<double>();
+  c.from_cache = j.at("from_cache").get<bool>();
+  c.attempts = j.value("attempts", 1);
+  c.faults = j.contains("faults") ? j.at("faults").get<std::vector<llm::LlmFault>>() : std::vector<llm::LlmFault>{};
+  c.error.reset();
+  c.error_message.clear();
+  if (j.contains("error")) {
+    c.error = EnumFrom(j, "error", llm::kLlmErrorKindNames);
+    c.error_message = j.at("error_message").get<std::string>();
+  }
+}
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(AnswerRecord, node, approved, correction, ignored)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RetrievalHit, key, text, similarity)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(PoseFixEvent, pose_round, problems)
@@ -72,6 +105,7 @@ void to_json(json& j, const AgentState& s) {
        {"pose_fix_events", s.pose_fix_events}};
   j["task_reask"] = s.task_reask ? json{{"answer", s.task_reask->answer}, {"errors", s.task_reask->errors}} : json(nullptr);
   j["status"] = s.status ? json(EpisodeStatusName(*s.status)) : json(nullptr);
+  if (s.llm_error) j["llm_error"] = llm::LlmErrorKindName(*s.llm_error);
 }
 
 void from_json(const json& j, AgentState& s) {
@@ -111,6 +145,8 @@ void from_json(const json& j, AgentState& s) {
     s.status.reset();
     if (!j.at("status").is_null()) s.status = EnumFrom(j, "status", kEpisodeStatusNames);
     s.detail = j.at("detail").get<std::string>();
+    s.llm_error.reset();  // absent in states written before it was recorded
+    if (j.contains("llm_error")) s.llm_error = EnumFrom(j, "llm_error", llm::kLlmErrorKindNames);
     s.visits = j.at("visits").get<std::vector<NodeVisit>>();
     s.llm_calls = j.at("llm_calls").get<std::vector<LlmCall>>();
     s.answers = j.at("answers").get<std::vector<AnswerRecord>>();

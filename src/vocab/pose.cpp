@@ -1,5 +1,7 @@
 #include "kecra/vocab/pose.hpp"
 
+#include "kecra/vocab/answer.hpp"
+
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -65,6 +67,7 @@ std::string PoseIssue::Text() const {
       return PoseLabel(index) + ": the " + (arm ? ArmName(*arm) : "?") + " arm cannot follow the straight path at " +
              std::to_string(static_cast<int>(100 * Value(*this, 0))) + "% of the segment: " + detail;
     case PoseIssueKind::kSimulation: return detail;
+    case PoseIssueKind::kAnswerTooLong: return AnswerTooLongProblem();
     case PoseIssueKind::kTooManyPoses:
       return "the pose list holds " + std::to_string(values.empty() ? 0 : static_cast<long long>(values[0])) + " poses; at most " +
              std::to_string(values.size() > 1 ? static_cast<long long>(values[1]) : static_cast<long long>(kMaxPosesPerList)) +
@@ -94,6 +97,11 @@ void from_json(const nlohmann::json& j, PoseIssue& issue) {
 
 PoseListParse ParsePoseList(std::string_view json_text) {
   PoseListParse parse;
+  if (json_text.size() > kMaxAnswerBytes) {
+    parse.issues.push_back({PoseIssueKind::kAnswerTooLong, -1, std::nullopt, 0,
+                            {static_cast<double>(json_text.size()), static_cast<double>(kMaxAnswerBytes)}, ""});
+    return parse;
+  }
   nlohmann::json document;
   try {
     document = nlohmann::json::parse(json_text);

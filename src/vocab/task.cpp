@@ -1,5 +1,7 @@
 #include "kecra/vocab/task.hpp"
 
+#include "kecra/vocab/answer.hpp"
+
 #include <algorithm>
 #include <sstream>
 
@@ -59,6 +61,10 @@ std::optional<nlohmann::json> ExtractJson(std::string_view answer) {
 
 TaskListParse ParseTaskList(std::string_view answer) {
   TaskListParse parse;
+  if (const auto too_long = AnswerTooLong(answer)) {
+    parse.errors.push_back(*too_long);
+    return parse;
+  }
   const auto json = ExtractJson(answer);
   if (!json) {
     parse.errors.push_back("the answer contains no JSON object; expected {\"tasks\": [...]}");

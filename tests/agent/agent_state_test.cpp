@@ -50,7 +50,11 @@ AgentState FilledState() {
   s.status = EpisodeStatus::kApproved;
   s.detail = "approved by the operator";
   s.visits = {{"plan_tasks", 1, "2 tasks"}};
-  s.llm_calls = {{"plan_tasks", {{llm::Role::kUser, "u"}}, "{...}", "stop", 120, 30, 0.5, false}};
+  s.llm_calls = {{"plan_tasks", {{llm::Role::kUser, "u"}}, "{...}", "stop", 120, 30, 0.5, false, 2,
+                  {{1, llm::LlmErrorKind::kRateLimited, 429, "HTTP 429: slow down", 1.0}}, std::nullopt, ""},
+                 {"generate_poses", {{llm::Role::kUser, "p"}}, "", "", 0, 0, 3.0, false, 4, {}, llm::LlmErrorKind::kServer,
+                  "the LLM server failed (HTTP 503, 4 attempts)"}};
+  s.llm_error = llm::LlmErrorKind::kServer;
   s.answers = {{"confirm_tasks", false, "use the left arm", false}};
   s.validation_errors = {"pose 0 (right arm): ..."};
   s.retrievals = {{RetrievalPoint::kConfirmPoses, "the red cube dropped", "past correction",

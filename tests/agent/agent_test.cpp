@@ -12,6 +12,7 @@
 #include <regex>
 
 #include "kecra/operators/scripted_operator.hpp"
+#include "kecra/vocab/answer.hpp"
 
 namespace kecra::agent {
 namespace {
@@ -228,6 +229,37 @@ TEST_F(AgentTest, LlmFailureEndsTheEpisodeWithTheLlmErrorStatus) {
   const EpisodeResult result = agent->RunEpisode("t10", "put the red cube on the blue cube", op);
   EXPECT_EQ(result.status, EpisodeStatus::kLlmError);
   EXPECT_NE(result.detail.find("no more answers"), std::string::npos);
+  // The failed call is in the record, with the error's kind, which the state keeps too.
+  ASSERT_EQ(result.state.llm_calls.size(), 1u);
+  EXPECT_EQ(result.state.llm_calls[0].error, llm::LlmErrorKind::kEmptyAnswer);
+  EXPECT_NE(result.state.llm_calls[0].error_message.find("no more answers"), std::string::npos);
+  EXPECT_EQ(result.state.llm_error, llm::LlmErrorKind::kEmptyAnswer);
+  const AgentState back = nlohmann::json(result.state).get<AgentState>();
+  EXPECT_EQ(back.llm_error, llm::LlmErrorKind::kEmptyAnswer);
+  EXPECT_EQ(back.llm_calls.at(0).error, llm::LlmErrorKind::kEmptyAnswer);
+}
+
+TEST_F(AgentTest, AnswersOverTheBoundAreInvalidOutputAndKeptCut) {
+  std::string huge = testing::kRedOnBlueTasks;
+  huge += std::string(200000, ' ');  // a valid plan followed by 200 KB of nothing
+  std::deque<testing::Answer> answers;
+  for (int i = 0; i < 10; ++i) answers.push_back(Text(huge));
+  ScriptedChatModel chat(answers);
+  auto agent = MakeAgent(chat);
+  operators::ScriptedAnswers op({});
+  const EpisodeResult result = agent->RunEpisode("t11", "put the red cube on the blue cube", op);
+  EXPECT_EQ(result.status, EpisodeStatus::kInvalidOutput) << result.detail;
+  EXPECT_NE(result.detail.find("longer than 65536 bytes"), std::string::npos) << result.detail;
+  // What is kept and shown again is bounded: the record's answers and the re-ask prompt.
+  for (const LlmCall& call : result.state.llm_calls) {
+    EXPECT_LT(call.answer.size(), vocab::kMaxAnswerBytes + 200);
+    EXPECT_NE(call.answer.find("the answer was 2"), std::string::npos);
+  }
+  for (const auto& request : chat.requests) {
+    std::size_t bytes = 0;
+    for (const auto& message : request.messages) bytes += message.content.size();
+    EXPECT_LT(bytes, 3 * vocab::kMaxAnswerBytes);
+  }
 }
 
 }  // namespace

@@ -140,11 +140,17 @@ TEST(CliExecTest, VideoIsH264AndBadVideoOptionsExitTwo) {
 TEST(CliExecTest, HugeValuesAreQuotedShort) {
   const fs::path dir = TempDir();
   const fs::path poses = dir / "huge.json";
-  std::ofstream(poses) << "[[0.5, 0, 0.1, 0, 3.14, \"" << std::string(900000, 'x') << "\", 0, 1]]";
+  std::ofstream(poses) << "[[0.5, 0, 0.1, 0, 3.14, \"" << std::string(60000, 'x') << "\", 0, 1]]";
   const auto result = RunKecra("exec default " + poses.string());
   EXPECT_EQ(result.status, 2) << result.output.substr(0, 500);
   EXPECT_LT(result.output.size(), 1000u) << result.output.substr(0, 500);
-  EXPECT_NE(result.output.find("(900002 characters)"), std::string::npos) << result.output.substr(0, 500);
+  EXPECT_NE(result.output.find("(60002 characters)"), std::string::npos) << result.output.substr(0, 500);
+  // A pose list longer than one answer may be (64 KiB) is refused as a whole.
+  std::ofstream(poses) << "[[0.5, 0, 0.1, 0, 3.14, \"" << std::string(900000, 'x') << "\", 0, 1]]";
+  const auto long_list = RunKecra("exec default " + poses.string());
+  EXPECT_EQ(long_list.status, 2) << long_list.output.substr(0, 500);
+  EXPECT_NE(long_list.output.find("longer than 65536 bytes"), std::string::npos) << long_list.output.substr(0, 500);
+  EXPECT_LT(long_list.output.size(), 1000u);
   // Over the file-size limit, the file is not read at all.
   std::ofstream(poses) << "[[0.5, 0, 0.1, 0, 3.14, \"" << std::string(2000000, 'x') << "\", 0, 1]]";
   const auto big = RunKecra("exec default " + poses.string());

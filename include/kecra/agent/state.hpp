@@ -30,16 +30,20 @@ struct NodeVisit {
   std::string outcome;  // e.g. "2 tasks", "approved", "valid", "3 problems"
 };
 
-// One call of the language model.
+// One call of the language model: answered (possibly after retried faults) or failed.
 struct LlmCall {
   std::string node;
   std::vector<llm::ChatMessage> messages;
-  std::string answer;
+  std::string answer;  // empty for a failed call
   std::string finish_reason;
   std::int64_t prompt_tokens = 0;
   std::int64_t completion_tokens = 0;
   double latency_s = 0.0;
   bool from_cache = false;
+  int attempts = 1;                   // HTTP attempts (0 for a cache hit or a backend without HTTP)
+  std::vector<llm::LlmFault> faults;  // the failed attempts, in order (the last one too for a failed call)
+  std::optional<llm::LlmErrorKind> error;  // set for a call that failed: the episode ended in an LLM error
+  std::string error_message;          // what the failure said (without the API key)
 };
 
 // One answer of the operator at a checkpoint (approvals are recorded but never prompted).
@@ -128,6 +132,7 @@ struct AgentState {
 
   std::optional<EpisodeStatus> status;  // set when the episode ends
   std::string detail;                   // why it ended, in words
+  std::optional<llm::LlmErrorKind> llm_error;  // the kind of LLM error that ended it (status llm_error)
 
   // The record: what happened, for results and the knowledge graph.
   std::vector<NodeVisit> visits;

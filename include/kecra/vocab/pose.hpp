@@ -55,6 +55,7 @@ enum class PoseIssueKind {
   kTrackingFailure,   // execution: the arm lost the straight path; values = {fraction of the segment}; detail: the IK's account
   kSimulation,        // execution: the physics went unstable; detail: the simulator's message
   kTooManyPoses,      // the list holds more than kMaxPosesPerList poses; values = {count, limit}
+  kAnswerTooLong,     // the text is longer than kMaxAnswerBytes (vocab/answer.hpp); values = {bytes, limit}
 };
 
 inline constexpr EnumName<PoseIssueKind> kPoseIssueKindNames[] = {
@@ -73,6 +74,7 @@ inline constexpr EnumName<PoseIssueKind> kPoseIssueKindNames[] = {
     {PoseIssueKind::kTrackingFailure, "tracking_failure"},
     {PoseIssueKind::kSimulation, "simulation"},
     {PoseIssueKind::kTooManyPoses, "too_many_poses"},
+    {PoseIssueKind::kAnswerTooLong, "answer_too_long"},
 };
 static_assert(IsCompleteTable(kPoseIssueKindNames));
 
@@ -106,7 +108,8 @@ struct PoseListParse {
 inline constexpr std::size_t kMaxPosesPerList = 256;
 
 // Parses a JSON pose list: an array of 8-number arrays, or an object {"poses": [...]}. A list of
-// more than kMaxPosesPerList poses is one kTooManyPoses issue (nothing is parsed).
+// more than kMaxPosesPerList poses is one kTooManyPoses issue, a text over kMaxAnswerBytes one
+// kAnswerTooLong issue (nothing is parsed).
 // Never throws on bad content: malformed JSON, wrong shapes, non-numbers, non-finite values and
 // arm/gripper values outside {0, 1} become issues naming the pose's index.
 PoseListParse ParsePoseList(std::string_view json_text);
