@@ -119,6 +119,8 @@ class RunCommand final : public Command {
     cmd->add_option("--shard", shard_, "Run shard K of N of the suite's streams, as K/N");
     cmd->add_option("--out,-o", out_, "Results database (default results/SUITE.db, or results/SUITE_shardKofN.db)");
     cmd->add_flag("--resume", resume_, "Continue a results database of this suite (its stored trials are kept)");
+    cmd->add_flag("--retry-errors", retry_errors_,
+                  "With --resume: run again the trials that ended in a transient LLM error (server down, timeout, rate limit, 5xx)");
     cmd->add_option("--video", video_, "Videos of trials: failures, all or none (default: the suite's)");
     cmd->add_flag("--quiet,-q", quiet_, "No progress output");
     cmd->add_option("--format", format_, "Format of the table printed at the end: md, csv or latex")->capture_default_str();
@@ -156,6 +158,7 @@ class RunCommand final : public Command {
     }
     options.out = out_;
     options.resume = resume_;
+    options.retry_llm_errors = retry_errors_;
     options.command = CommandLine();
     ProgressPrinter printer(quiet_, "kecra run: suite " + suite.name + " (" + suite.path.string() + "), seed " + std::to_string(suite.seed) +
                                         " -> " + out_);
@@ -163,6 +166,7 @@ class RunCommand final : public Command {
     const runner::RunSummary summary = runner::RunSuite(suite, options);
     std::cerr << "kecra run: " << summary.written << " trials written" << (summary.already ? " (" + std::to_string(summary.already) + " were already there)" : "")
               << " in " << Clock(summary.wall_s) << ", worker peak RSS " << summary.worker_peak_rss_kb / 1024 << " MiB"
+              << (summary.retried ? ", " + std::to_string(summary.retried) + " of them again after a transient LLM error" : "")
               << (summary.worker_deaths ? ", worker processes that died: " + std::to_string(summary.worker_deaths) : "")
               << "\n";
     if (summary.interrupted) {
@@ -176,7 +180,7 @@ class RunCommand final : public Command {
  private:
   std::string suite_, shard_, out_, video_, format_ = "md";
   int jobs_ = 0;
-  bool resume_ = false, quiet_ = false;
+  bool resume_ = false, retry_errors_ = false, quiet_ = false;
 };
 
 class MergeCommand final : public Command {

@@ -85,7 +85,7 @@ void Database::SetMeta(const std::string& meta_table, const std::string& name, c
   upsert.Step();
 }
 
-int Database::Migrate(const std::string& meta_table, const std::vector<Migration>& migrations) {
+int Database::Migrate(const std::string& meta_table, const std::vector<Migration>& migrations, int oldest_read_only) {
   const int newest = migrations.empty() ? 0 : migrations.back().to;
   // The version as recorded; nothing is written before it is known to be one this build reads.
   const auto recorded_version = [&]() -> int {
@@ -101,6 +101,7 @@ int Database::Migrate(const std::string& meta_table, const std::vector<Migration
     return version;
   };
   const int before = recorded_version();
+  if (access_ == Access::kReadOnly && oldest_read_only > 0 && before >= oldest_read_only) return before;
   if (before < newest && access_ == Access::kReadOnly) {
     throw StorageError(Where() + " has schema version " + std::to_string(before) + " and is opened read-only; open it once "
                        "read-write to migrate it to version " + std::to_string(newest));

@@ -1,5 +1,8 @@
 #include "kecra/harness/chat_backend.hpp"
 
+#include <algorithm>
+#include <chrono>
+
 #include "kecra/core/error.hpp"
 #include "kecra/llm/offline_embedder.hpp"
 #include "kecra/llm/openai_client.hpp"
@@ -14,6 +17,8 @@ llm::OpenAiConfig ServerConfig(const LlmSettings& s) {
   llm::OpenAiConfig config = llm::OpenAiConfig::FromEnvironment();
   if (!s.base_url.empty()) config.base_url = s.base_url;
   if (!s.embedding_model.empty()) config.embedding_model = s.embedding_model;
+  config.total_timeout = std::chrono::milliseconds(static_cast<std::int64_t>(s.timeout_s * 1000.0));
+  config.connect_timeout = std::min(config.connect_timeout, config.total_timeout);
   return config;
 }
 

@@ -13,6 +13,7 @@
 #include "kecra/core/error.hpp"
 #include "kecra/core/stage_clock.hpp"
 #include "kecra/core/text.hpp"
+#include "kecra/llm/llm_error.hpp"
 #include "kecra/scenario/scenario.hpp"
 
 namespace kecra::runner {
@@ -52,7 +53,15 @@ const std::vector<sqlite::Migration> kMigrations = {
      "  finish_reason TEXT NOT NULL, messages TEXT NOT NULL, answer TEXT NOT NULL, PRIMARY KEY(stream_key, trial_index, seq));"
      "CREATE TABLE retrievals(stream_key TEXT NOT NULL, trial_index INTEGER NOT NULL, seq INTEGER NOT NULL, point TEXT NOT NULL,"
      "  query TEXT NOT NULL, hit_count INTEGER NOT NULL, best_similarity REAL, hits TEXT NOT NULL, examples TEXT NOT NULL,"
-     "  PRIMARY KEY(stream_key, trial_index, seq));"}};
+     "  PRIMARY KEY(stream_key, trial_index, seq));"},
+    // Version 2: every LLM call's HTTP attempts, its failed attempts (a JSON array of LlmFault)
+    // and, for the call that failed, the error's kind. Version 1 files read as they are.
+    {2,
+     "ALTER TABLE llm_calls ADD COLUMN attempts INTEGER NOT NULL DEFAULT 1;"
+     "ALTER TABLE llm_calls ADD COLUMN faults TEXT NOT NULL DEFAULT '[]';"
+     "ALTER TABLE llm_calls ADD COLUMN error TEXT NOT NULL DEFAULT '';"}};
+// The oldest version a read-only open reads without migrating it.
+constexpr int kOldestReadableVersion = 1;
 
 std::string Host() {
   char host[256] = "unknown";
@@ -134,7 +143,7 @@ std::unique_ptr<ResultsDb> ResultsDb::Open(const fs::path& path, sqlite::Access 
   if (tables.empty() && access == sqlite::Access::kReadOnly) {
     throw StorageError(db->Where() + " holds no tables: no run was ever written into it");
   }
-  db->Migrate(kMeta, kMigrations);
+  db->Migrate(kMeta, kMigrations, kOldestReadableVersion);
   return std::unique_ptr<ResultsDb>(new ResultsDb(std::move(db)));
 }
 
@@ -270,14 +279,16 @@ bool ResultsDb::WriteTrial(std::int64_t run_id, const std::string& stream_key, c
     }
     sqlite::Statement call(*db_,
                            "INSERT INTO llm_calls(stream_key, trial_index, seq, node, prompt_tokens, completion_tokens, latency_s, from_cache,"
-                           " finish_reason, messages, answer) VALUES(?,?,?,?,?,?,?,?,?,?,?)");
+                           " finish_reason, messages, answer, attempts, faults, error) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
     const json& calls = episode.at("llm_calls");
     for (std::size_t k = 0; k < e.llm_calls.size(); ++k) {
       const agent::LlmCall& c = e.llm_calls[k];
       call.Reset();
       call.Bind(1, stream_key).Bind(2, std::int64_t{r.trial_index}).Bind(3, static_cast<std::int64_t>(k)).Bind(4, c.node);
       call.Bind(5, c.prompt_tokens).Bind(6, c.completion_tokens).Bind(7, c.latency_s).Bind(8, std::int64_t{c.from_cache ? 1 : 0});
-      call.Bind(9, c.finish_reason).Bind(10, calls.at(k).at("messages").dump()).Bind(11, c.answer).Step();
+      call.Bind(9, c.finish_reason).Bind(10, calls.at(k).at("messages").dump()).Bind(11, c.answer);
+      call.Bind(12, std::int64_t{c.attempts}).Bind(13, calls.at(k).at("faults").dump());
+      call.Bind(14, std::string(c.error ? llm::LlmErrorKindName(*c.error) : "")).Step();
     }
   }
   sqlite::Statement retrieval(*db_,
@@ -304,6 +315,36 @@ std::set<int> ResultsDb::DoneTrials(const std::string& stream_key) {
   std::set<int> out;
   while (select.Step()) out.insert(static_cast<int>(select.Int(0)));
   return out;
+}
+
+std::set<int> ResultsDb::TransientLlmErrorTrials(const std::string& stream_key) {
+  std::string kinds;
+  for (const auto& row : llm::kLlmErrorKindNames) {
+    if (llm::IsTransient(row.value)) kinds += std::string(kinds.empty() ? "" : ",") + "'" + row.name + "'";
+  }
+  sqlite::Statement select(*db_,
+                           "SELECT trial_index FROM trials WHERE stream_key = ? AND status = 'llm_error' AND"
+                           " json_extract(episode, '$.llm_error') IN (" + kinds + ")");
+  select.Bind(1, stream_key);
+  std::set<int> out;
+  while (select.Step()) out.insert(static_cast<int>(select.Int(0)));
+  return out;
+}
+
+std::string ResultsDb::RemoveTrial(const std::string& stream_key, int trial_index) {
+  sqlite::Transaction transaction(*db_);
+  std::string video;
+  {
+    sqlite::Statement select(*db_, "SELECT video FROM trials WHERE stream_key = ? AND trial_index = ?");
+    select.Bind(1, stream_key).Bind(2, std::int64_t{trial_index});
+    if (select.Step()) video = select.Text(0);
+  }
+  for (const char* table : {"trials", "node_events", "llm_calls", "retrievals"}) {
+    sqlite::Statement remove(*db_, std::string("DELETE FROM ") + table + " WHERE stream_key = ? AND trial_index = ?");
+    remove.Bind(1, stream_key).Bind(2, std::int64_t{trial_index}).Step();
+  }
+  transaction.Commit();
+  return video;
 }
 
 std::int64_t ResultsDb::TrialCount() {
@@ -403,7 +444,11 @@ json ComparableRecord(const harness::TrialResult& result) {
   json record = result;
   record.erase("timings");
   if (record["episode"].is_object()) {
-    for (json& call : record["episode"]["llm_calls"]) call.erase("latency_s");
+    for (json& call : record["episode"]["llm_calls"]) {  // the transport's circumstances, not the trial's
+      call.erase("latency_s");
+      call.erase("attempts");
+      call.erase("faults");
+    }
     for (json& execution : record["episode"]["executions"]) {
       if (execution.contains("report")) {
         execution["report"].erase("wall_seconds");

@@ -126,27 +126,34 @@ class Worker {
     harness::CellOptions cell;
     cell.mode = stream.mode;
     cell.oracle_perception = variant.oracle_perception;
-    std::set<int> done;
+    std::vector<StoredTrial> stored;  // in trial order
     {
       auto db = ResultsDb::Open(db_path_, sqlite::Access::kReadOnly);
       TrialFilter filter;
       filter.stream_key = stream.key;
-      const std::vector<StoredTrial> stored = db->Trials(filter);
-      if (stream.mode == agent::AgentMode::kKecra) {
-        memory = memory::OpenMemory(variant.memory, bench_->chat().embedder());
-        cell.memory = memory.get();
-        // The stream's knowledge so far: its stored episodes, remembered in trial order.
-        for (const StoredTrial& t : stored) {
-          if (t.result.episode) memory->Remember(t.result.thread_id, *t.result.episode);
-        }
-      }
-      for (const StoredTrial& t : stored) done.insert(t.result.trial_index);
+      stored = db->Trials(filter);
     }
+    std::set<int> done;
+    for (const StoredTrial& t : stored) done.insert(t.result.trial_index);
+    if (stream.mode == agent::AgentMode::kKecra) {
+      memory = memory::OpenMemory(variant.memory, bench_->chat().embedder());
+      cell.memory = memory.get();
+    }
+    // The stream's knowledge before trial `index`: its stored episodes of earlier trials,
+    // remembered in trial order (the trials run now remember their own as they end).
+    std::size_t remembered = 0;
+    const auto remember_before = [&](int index) {
+      for (; remembered < stored.size() && stored[remembered].result.trial_index < index; ++remembered) {
+        const harness::TrialResult& t = stored[remembered].result;
+        if (memory && t.episode) memory->Remember(t.thread_id, *t.episode);
+      }
+    };
     const harness::DemonstrationSet* demonstrations =
         stream.mode == agent::AgentMode::kPromptOnly && !variant.demonstrations.empty() ? &Demonstrations(variant.demonstrations) : nullptr;
     for (int index = stream.first; index < stream.first + stream.trials; ++index) {
       if (done.count(index)) continue;
       if (stop_requests) return false;
+      remember_before(index);
       harness::TrialRequest request;
       request.spec = scenario::SelectTrial(families, index, suite_.seed);
       request.operator_seed = SeedFor(suite_.seed, request.spec.label);
@@ -364,6 +371,27 @@ void CheckResumable(ResultsDb& db, const Suite& suite, const RunOptions& options
   }
 }
 
+// Deletes the trials of `streams` that ended in a transient LLM error, with their videos and
+// checkpoint images (`STEM.mp4` and `STEM/` beside the database); returns how many.
+int RemoveTransientLlmErrors(ResultsDb& db, const std::vector<StreamSpec>& streams) {
+  int removed = 0;
+  const fs::path folder = db.path().parent_path();
+  for (const StreamSpec& s : streams) {
+    for (const int index : db.TransientLlmErrorTrials(s.key)) {
+      const std::string video = db.RemoveTrial(s.key, index);
+      if (!video.empty()) {
+        fs::path file = fs::path(video).is_absolute() ? fs::path(video) : folder / video;
+        std::error_code ignored;
+        fs::remove(file, ignored);
+        fs::remove_all(file.replace_extension(), ignored);
+      }
+      Log().info("{} t{}: ended in a transient LLM error; it runs again", s.label, index);
+      ++removed;
+    }
+  }
+  return removed;
+}
+
 }  // namespace
 
 RunSummary RunSuite(const Suite& suite, const RunOptions& options) {
@@ -378,6 +406,9 @@ RunSummary RunSuite(const Suite& suite, const RunOptions& options) {
   video_dir.replace_extension();
   video_dir += "_videos";
   const RunContext context = RunContext::Current(options.command);
+  if (options.retry_llm_errors && !options.resume) {
+    throw InputError("--retry-errors re-runs trials of a results database that is continued: pass --resume too");
+  }
 
   RunSummary summary;
   std::vector<StreamProgress> progress;
@@ -385,6 +416,7 @@ RunSummary RunSuite(const Suite& suite, const RunOptions& options) {
     auto db = ResultsDb::Open(options.out);
     CheckResumable(*db, suite, options, context);
     db->AddStreams(suite, streams);
+    if (options.retry_llm_errors) summary.retried = RemoveTransientLlmErrors(*db, streams);
     for (const StreamSpec& s : streams) {
       StreamProgress p;
       p.key = s.key;

@@ -42,7 +42,7 @@ void ReadSettings(const YamlReader& r, const YAML::Node& node, const std::string
   }
   if (const YAML::Node llm = node["llm"]) {
     const std::string where = context + "llm";
-    r.CheckKeys(llm, where, {"backend", "model", "embedding_model", "base_url", "cache", "cache_mode", "seed"});
+    r.CheckKeys(llm, where, {"backend", "model", "embedding_model", "base_url", "cache", "cache_mode", "seed", "timeout_s"});
     if (llm["backend"]) {
       v.llm.backend = r.String(llm["backend"], where + ".backend");
       if (v.llm.backend != "reference" && v.llm.backend != "openai") r.Fail(llm["backend"], where + ".backend is '" + v.llm.backend + "'", "reference or openai");
@@ -59,6 +59,12 @@ void ReadSettings(const YamlReader& r, const YAML::Node& node, const std::string
       }
     }
     if (llm["seed"]) v.llm.seed = static_cast<std::uint64_t>(r.Integer(llm["seed"], where + ".seed", 0, 2147483647));
+    if (llm["timeout_s"]) {
+      v.llm.timeout_s = r.Number(llm["timeout_s"], where + ".timeout_s");
+      if (!(v.llm.timeout_s >= 0.1 && v.llm.timeout_s <= 3600.0)) {
+        r.Fail(llm["timeout_s"], where + ".timeout_s is " + ShownYaml(llm["timeout_s"]), "seconds from 0.1 to 3600");
+      }
+    }
   }
   if (const YAML::Node perception = node["perception"]) {
     const std::string mode = r.String(perception, context + "perception");
@@ -120,7 +126,8 @@ json VariantJson(const SuiteVariant& v) {
             {"base_url", v.llm.base_url},
             {"cache", v.llm.cache_path.string()},
             {"cache_mode", llm::CacheModeName(v.llm.cache_mode)},
-            {"seed", v.llm.seed}}},
+            {"seed", v.llm.seed},
+            {"timeout_s", v.llm.timeout_s}}},
           {"perception", v.oracle_perception ? "oracle" : "rendered"},
           {"memory",
            {{"scope", NameOf(memory::kMemoryScopeNames, v.memory.scope)},

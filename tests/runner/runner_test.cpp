@@ -230,6 +230,66 @@ TEST(ResultsDbTest, TrialsRoundTripOnceEach) {
   EXPECT_DOUBLE_EQ(hits.Double(1), 0.9);
 }
 
+TEST(ResultsDbTest, FaultsPerCallAreStoredAndVersionOneFilesStillRead) {
+  const TempDir dir;
+  const fs::path path = dir.path() / "r.db";
+  harness::TrialResult failed = Trial(0, harness::TrialStatus::kLlmError, 1);
+  agent::AgentState episode;
+  agent::LlmCall call;
+  call.node = "plan_tasks";
+  call.attempts = 4;
+  call.faults = {{1, llm::LlmErrorKind::kServer, 503, "HTTP 503: overloaded", 0.5},
+                 {2, llm::LlmErrorKind::kTimeout, 0, "Operation timed out", 1.0},
+                 {3, llm::LlmErrorKind::kRateLimited, 429, "HTTP 429: slow down", 1.0},
+                 {4, llm::LlmErrorKind::kServer, 503, "HTTP 503: overloaded", 0.0}};
+  call.error = llm::LlmErrorKind::kServer;
+  call.error_message = "the LLM server failed (HTTP 503, 4 attempts)";
+  episode.llm_calls.push_back(call);
+  episode.llm_error = llm::LlmErrorKind::kServer;
+  failed.episode = episode;
+  harness::TrialResult bad_request = Trial(1, harness::TrialStatus::kLlmError, 1);
+  bad_request.episode = agent::AgentState{};
+  bad_request.episode->llm_error = llm::LlmErrorKind::kBadRequest;  // not transient: never re-run
+  {
+    auto db = ResultsDb::Open(path);
+    const std::int64_t run = db->CopyRun(FixedRun("h"));
+    ASSERT_TRUE(db->WriteTrial(run, "s", "", failed, "s_t0.mp4"));
+    ASSERT_TRUE(db->WriteTrial(run, "s", "", bad_request, ""));
+    ASSERT_TRUE(db->WriteTrial(run, "s", "", Trial(2, harness::TrialStatus::kSuccess, 4), ""));
+    EXPECT_EQ(db->TransientLlmErrorTrials("s"), (std::set<int>{0}));
+    EXPECT_EQ(db->Trials().at(0).result.episode->llm_calls.at(0).faults.size(), 4u);
+  }
+  {
+    sqlite::Database raw(path, "test");
+    sqlite::Statement row(raw, "SELECT attempts, faults, error FROM llm_calls");
+    ASSERT_TRUE(row.Step());
+    EXPECT_EQ(row.Int(0), 4);
+    EXPECT_EQ(nlohmann::json::parse(row.Text(1)).size(), 4u);
+    EXPECT_EQ(row.Text(2), "server");
+    // The file as version 1 wrote it: no fault columns.
+    raw.Exec("ALTER TABLE llm_calls DROP COLUMN attempts; ALTER TABLE llm_calls DROP COLUMN faults;"
+             "ALTER TABLE llm_calls DROP COLUMN error; UPDATE results_meta SET value = '1' WHERE name = 'schema_version'");
+  }
+  {  // read as it is, not migrated
+    auto db = ResultsDb::Open(path, sqlite::Access::kReadOnly);
+    EXPECT_EQ(db->Trials().size(), 3u);
+  }
+  {
+    sqlite::Database raw(path, "test", sqlite::Access::kReadOnly);
+    EXPECT_EQ(raw.Meta("results_meta", "schema_version"), "1");
+  }
+  auto db = ResultsDb::Open(path);  // read-write: migrated to version 2
+  EXPECT_EQ(db->TransientLlmErrorTrials("s"), (std::set<int>{0}));
+  EXPECT_EQ(db->RemoveTrial("s", 0), "s_t0.mp4");
+  EXPECT_EQ(db->RemoveTrial("s", 0), "");
+  EXPECT_EQ(db->DoneTrials("s"), (std::set<int>{1, 2}));
+  sqlite::Database raw(path, "test", sqlite::Access::kReadOnly);
+  EXPECT_EQ(raw.Meta("results_meta", "schema_version"), "2");
+  sqlite::Statement calls(raw, "SELECT count(*) FROM llm_calls WHERE trial_index = 0");
+  ASSERT_TRUE(calls.Step());
+  EXPECT_EQ(calls.Int(0), 0);  // removed with its trial
+}
+
 TEST(ResultsDbTest, OtherFilesAreRefused) {
   const TempDir dir;
   const fs::path text = dir.File("notes.db", "not a database at all, just words\n");

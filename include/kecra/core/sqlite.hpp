@@ -50,8 +50,9 @@ class Database {
   // version than the newest step ("written by a newer kecra") or a version that is not a number.
   // A file opened read-write gets the WAL journal. Each step re-reads the version inside its
   // transaction, so two processes opening a new file at once run it once. Returns the version the file had before (0 for a new one). A read-only file must already be
-  // at the newest version.
-  int Migrate(const std::string& meta_table, const std::vector<Migration>& migrations);
+  // at the newest version, or at `oldest_read_only` or newer when that is given (> 0): the
+  // versions whose files this build's readers still read as they are.
+  int Migrate(const std::string& meta_table, const std::vector<Migration>& migrations, int oldest_read_only = 0);
   // The value of `name` in `meta_table`, or nullopt (also when the table does not exist).
   std::optional<std::string> Meta(const std::string& meta_table, const std::string& name);
   // Sets `name` in `meta_table`.

@@ -23,6 +23,7 @@ struct LlmSettings {
   std::filesystem::path cache_path;   // record/replay cache file (empty: no cache)
   llm::CacheMode cache_mode = llm::CacheMode::kReadWrite;
   std::uint64_t seed = 1;             // the reference planner's seed; sent to servers as `seed`
+  double timeout_s = 120.0;           // openai: the limit on one HTTP attempt, s (retries follow llm::RetryPolicy)
 };
 
 // The model name requests under `settings` send: the reference planner's, or the server model

@@ -24,7 +24,7 @@
 namespace kecra::runner {
 
 // The schema version this build writes and reads.
-inline constexpr int kResultsSchemaVersion = 1;
+inline constexpr int kResultsSchemaVersion = 2;
 
 // Where and with what a run was made.
 struct RunContext {
@@ -119,6 +119,12 @@ class ResultsDb {
                   const harness::TrialResult& result, const std::string& video);
   // The trial indices a stream already holds.
   std::set<int> DoneTrials(const std::string& stream_key);
+  // The trials of `stream_key` that ended in an LLM error of a transient kind (unreachable,
+  // timeout, rate_limited, server: llm::IsTransient), by the kind their episode records.
+  std::set<int> TransientLlmErrorTrials(const std::string& stream_key);
+  // Deletes one trial with its node events, LLM calls and retrievals in one transaction; returns
+  // its video path as stored ("" for none, or when there was no such trial).
+  std::string RemoveTrial(const std::string& stream_key, int trial_index);
   std::int64_t TrialCount();
   // Stored trials, ordered by stream key and trial index. Throws kecra::Error for a record that
   // does not read back, naming the stream and index.

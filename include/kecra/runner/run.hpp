@@ -45,6 +45,11 @@ struct RunOptions {
   int shard_count = 1;
   std::filesystem::path out;  // the results database
   bool resume = false;        // continue a database that already holds trials of this suite
+  // With resume: first delete the trials that ended in a transient LLM error (the server was
+  // down, timed out, rate limited or failed), with their videos, so that they run again. In a
+  // memory stream the re-run trial remembers the stream's stored episodes before it; the later
+  // trials keep their rows (they ran with the failed episode in memory, as it happened).
+  bool retry_llm_errors = false;
   std::optional<VideoPolicy> video;  // overrides the suite's
   std::string command;        // the command line, for the run record
   std::function<void(const Progress&)> on_progress;  // after every trial (may be empty)
@@ -55,6 +60,7 @@ struct RunSummary {
   int written = 0;      // trials this invocation wrote
   int already = 0;      // trials the database held before
   int total = 0;        // trials of the shard
+  int retried = 0;      // trials deleted to run again (retry_llm_errors)
   int worker_deaths = 0;
   bool interrupted = false;
   double wall_s = 0.0;
@@ -63,7 +69,7 @@ struct RunSummary {
 
 // Runs the suite's shard into `options.out`. Throws InputError before anything runs for bad
 // options (a shard out of range, a database that already holds trials without `resume`, or holds
-// another suite's or another build's runs) and StorageError for a database that cannot be used.
+// another suite's or another build's runs, retry_llm_errors without resume) and StorageError for a database that cannot be used.
 // SIGINT and SIGTERM stop the run cleanly while it is running (a second one stops at once).
 RunSummary RunSuite(const Suite& suite, const RunOptions& options);
 
