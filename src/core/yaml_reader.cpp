@@ -109,7 +109,9 @@ YAML::Node YamlReader::Parse() const {
   }
   RefuseTags(root);
   if (!root.IsMap()) {
-    throw InputError(path_.string() + ":1:1: the " + document_ + " is " + ShownYaml(root) + "; expected a map with keys " + top_keys_);
+    // A whole file that is one scalar is most likely some other file: it is not quoted.
+    const std::string what = root.IsScalar() ? "plain text of " + std::to_string(root.Scalar().size()) + " characters" : ShownYaml(root);
+    throw InputError(path_.string() + ":1:1: the " + document_ + " file is " + what + ", not YAML keys; expected a map with keys " + top_keys_);
   }
   return root;
 }

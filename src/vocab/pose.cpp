@@ -41,6 +41,25 @@ void from_json(const nlohmann::json& j, Pose& pose) {
   pose = parse.poses.front();
 }
 
+namespace {
+
+// The index (3, 4 or 5) of the first of roll, pitch and yaw outside [-kMaxAngleRad, kMaxAngleRad]; -1 when none is.
+int FirstAngleOutOfRange(const double (&values)[8]) {
+  for (int k = 3; k < 6; ++k) {
+    if (std::abs(values[k]) > kMaxAngleRad) return k;
+  }
+  return -1;
+}
+
+// A number as people write it: 180, 0.5, 1e+308.
+std::string Plain(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
 std::string PoseIssue::Text() const {
   const std::string label = Label(*this);
   switch (kind) {
@@ -68,6 +87,12 @@ std::string PoseIssue::Text() const {
              std::to_string(static_cast<int>(100 * Value(*this, 0))) + "% of the segment: " + detail;
     case PoseIssueKind::kSimulation: return detail;
     case PoseIssueKind::kAnswerTooLong: return AnswerTooLongProblem();
+    case PoseIssueKind::kAngleOutOfRange: {
+      static const char* const kAngleNames[] = {"roll", "pitch", "yaw"};
+      const char* name = value >= 4 && value <= 6 ? kAngleNames[value - 4] : "an angle";
+      return label + ": " + name + " = " + Plain(Value(*this, 0)) + " rad is outside [-" + Plain(Value(*this, 1)) + ", " +
+             Plain(Value(*this, 1)) + "]; angles are in radians";
+    }
     case PoseIssueKind::kTooManyPoses:
       return "the pose list holds " + std::to_string(values.empty() ? 0 : static_cast<long long>(values[0])) + " poses; at most " +
              std::to_string(values.size() > 1 ? static_cast<long long>(values[1]) : static_cast<long long>(kMaxPosesPerList)) +
@@ -144,6 +169,11 @@ PoseListParse ParsePoseList(std::string_view json_text) {
       }
     }
     if (!numeric) continue;
+    const int wild_angle = FirstAngleOutOfRange(v);
+    if (wild_angle >= 0) {
+      parse.issues.push_back({PoseIssueKind::kAngleOutOfRange, index, std::nullopt, wild_angle + 1, {v[wild_angle], kMaxAngleRad}, ""});
+      continue;
+    }
     if (v[6] != 0.0 && v[6] != 1.0) {
       parse.issues.push_back({PoseIssueKind::kBadArm, index, std::nullopt, 7, {}, Abbreviated(item[6].dump())});
       continue;

@@ -156,13 +156,13 @@ TEST(CliExecTest, HugeValuesAreQuotedShort) {
   const auto big = RunKecra("exec default " + poses.string());
   EXPECT_EQ(big.status, 2) << big.output.substr(0, 500);
   EXPECT_NE(big.output.find("the limit is 1048576 bytes"), std::string::npos) << big.output.substr(0, 500);
-  // A file that is not YAML at all (one long scalar) is not quoted whole either.
+  // A file that is not YAML at all (one long scalar) is not quoted.
   const fs::path text = dir / "notes.yaml";
   std::ofstream(text) << std::string(100000, 'y');
   const auto scenario = RunKecra("exec " + text.string() + " " + poses.string());
   EXPECT_EQ(scenario.status, 2) << scenario.output.substr(0, 500);
   EXPECT_LT(scenario.output.size(), 1000u) << scenario.output.substr(0, 500);
-  EXPECT_NE(scenario.output.find("(100000 characters)"), std::string::npos) << scenario.output.substr(0, 500);
+  EXPECT_NE(scenario.output.find("plain text of 100000 characters"), std::string::npos) << scenario.output.substr(0, 500);
   fs::remove_all(dir);
 }
 
@@ -441,6 +441,23 @@ TEST_F(CliProbeTest, FifosAndDevicesAreNamedForWhatTheyAre) {
   ExpectRefused("exec " + fifo.string() + " scenarios/poses/red_on_blue.json", "is a fifo, not a file");
   ExpectRefused("exec default /dev/zero", "pose file '/dev/zero' is a character device, not a file");
   ExpectRefused("exec default " + dir_.string(), "is a folder, not a file");
+}
+
+TEST_F(CliProbeTest, AnotherTextFileGivenAsAScenarioIsNotQuoted) {
+  const fs::path other = dir_ / "passwd";
+  std::ofstream(other) << "root:x:0:0:root:/root:/bin/bash\ndaemon:x:1:1:daemon:/usr/sbin:/usr/sbin/nologin\n";
+  const auto refused = RunKecra("exec " + other.string() + " scenarios/poses/red_on_blue.json", "/dev/null", KECRA_SOURCE_DIR);
+  EXPECT_EQ(refused.status, 2) << refused.output;
+  EXPECT_NE(refused.output.find("the scenario file is plain text of"), std::string::npos) << refused.output;
+  EXPECT_EQ(refused.output.find("root:x"), std::string::npos) << refused.output;
+}
+
+TEST_F(CliProbeTest, AnglesOutOfRangeAreRefused) {
+  const fs::path poses = dir_ / "angles.json";
+  std::ofstream(poses) << "[[0.5, 0, 0.1, 1e308, 3.14, 0, 0, 0]]";
+  ExpectRefused("exec default " + poses.string(), "pose 0: roll = 1e+308 rad is outside");
+  std::ofstream(poses) << "[[0.5, 0, 0.1, 0, 180, 0, 0, 0]]";  // degrees where radians belong
+  ExpectRefused("exec default " + poses.string(), "pose 0: pitch = 180 rad is outside");
 }
 
 TEST_F(CliProbeTest, NonsenseLayoutsAreRefused) {

@@ -111,7 +111,7 @@ TEST(SuiteTest, ErrorsNameTheLineAndWhatWasExpected) {
       {std::string(kMinimal) + "variants:\n  - name: a\n  - name: a\n", ":8:11: variant 'a' twice"},
       {std::string(kMinimal) + "---\nsuite: second\n", ":6:1: a second YAML document in the suite file; expected one document per file"},
       {"suite: [tiny\n", "YAML syntax error"},
-      {"- a list\n", ":1:1: the suite is a list; expected a map with keys suite, seed, categories"},
+      {"- a list\n", ":1:1: the suite file is a list, not YAML keys; expected a map with keys suite, seed, categories"},
       {"seed: 1\ncategories: {single_arm: 1}\n", "missing required key 'suite' in the suite"},
       {std::string(kMinimal) + "video: some\n", ":6:8: video is 'some'; expected none, failures or all"},
   };

@@ -63,6 +63,16 @@ TEST(PoseVocabularyTest, ListsOverTheLimitAreOneIssue) {
   EXPECT_TRUE(ParsePoseList(list_of(kMaxPosesPerList)).ok());  // exactly at the limit
 }
 
+TEST(PoseVocabularyTest, AnglesBeyondTwoPiAreRefused) {
+  EXPECT_TRUE(ParsePoseList("[[0.5, 0, 0.1, -6.28, 3.1416, 6.28, 0, 0]]").ok());
+  const PoseListParse wild = ParsePoseList("[[0.5, 0, 0.1, 0, 0, 0, 0, 0], [0.5, 0, 0.1, 0, 0, 1e308, 0, 0]]");
+  ASSERT_EQ(wild.issues.size(), 1u);
+  EXPECT_EQ(wild.issues[0].kind, PoseIssueKind::kAngleOutOfRange);
+  EXPECT_EQ(wild.issues[0].Text(), "pose 1: yaw = 1e+308 rad is outside [-6.28319, 6.28319]; angles are in radians");
+  EXPECT_EQ(ParsePoseList("[[0.5, 0, 0.1, 180, 0, 0, 0, 0]]").issues.at(0).Text(),
+            "pose 0: roll = 180 rad is outside [-6.28319, 6.28319]; angles are in radians");
+}
+
 TEST(PoseVocabularyTest, ParsingNamesThePoseAndTheValue) {
   const PoseListParse parse = ParsePoseList(R"([[0.4, 0, 0.1, 0, 3.14, 0, 0, 0], [0.4, "x", 0.1, 0, 3.14, 0, 0, 0],
                                                [0.4, 0, 0.1, 0, 3.14, 0, 3, 0], [0.4, 0, 0.1, 0, 3.14, 0, 1, 0.5]])");

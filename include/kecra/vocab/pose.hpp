@@ -56,6 +56,7 @@ enum class PoseIssueKind {
   kSimulation,        // execution: the physics went unstable; detail: the simulator's message
   kTooManyPoses,      // the list holds more than kMaxPosesPerList poses; values = {count, limit}
   kAnswerTooLong,     // the text is longer than kMaxAnswerBytes (vocab/answer.hpp); values = {bytes, limit}
+  kAngleOutOfRange,   // roll, pitch or yaw (value 4, 5 or 6) beyond ±kMaxAngleRad; values = {angle, limit}, rad
 };
 
 inline constexpr EnumName<PoseIssueKind> kPoseIssueKindNames[] = {
@@ -75,6 +76,7 @@ inline constexpr EnumName<PoseIssueKind> kPoseIssueKindNames[] = {
     {PoseIssueKind::kSimulation, "simulation"},
     {PoseIssueKind::kTooManyPoses, "too_many_poses"},
     {PoseIssueKind::kAnswerTooLong, "answer_too_long"},
+    {PoseIssueKind::kAngleOutOfRange, "angle_out_of_range"},
 };
 static_assert(IsCompleteTable(kPoseIssueKindNames));
 
@@ -106,10 +108,13 @@ struct PoseListParse {
 // The most poses one list may hold (docs/limits.md): a Table 1 plan needs at most about 40, and
 // each pose costs about 0.1 s of wall time in physics.
 inline constexpr std::size_t kMaxPosesPerList = 256;
+// The largest |roll|, |pitch|, |yaw| a pose may give, rad (2π): a larger one is a number in
+// degrees or nonsense (1e308), not an orientation.
+inline constexpr double kMaxAngleRad = 6.283185307179586;
 
 // Parses a JSON pose list: an array of 8-number arrays, or an object {"poses": [...]}. A list of
 // more than kMaxPosesPerList poses is one kTooManyPoses issue, a text over kMaxAnswerBytes one
-// kAnswerTooLong issue (nothing is parsed).
+// kAnswerTooLong issue (nothing is parsed); an angle beyond ±kMaxAngleRad is a kAngleOutOfRange issue.
 // Never throws on bad content: malformed JSON, wrong shapes, non-numbers, non-finite values and
 // arm/gripper values outside {0, 1} become issues naming the pose's index.
 PoseListParse ParsePoseList(std::string_view json_text);
