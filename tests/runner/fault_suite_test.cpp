@@ -5,7 +5,8 @@
 // each fault of each call (compared kind by kind with the server's own log), `--resume` alone
 // re-runs nothing, `--resume --retry-errors` against the healed server re-runs exactly the trials
 // that ended in a transient LLM error and leaves every other row as it was, and the marker API key
-// the server echoes into its answers appears in no file the runs wrote and in none of their output.
+// the server echoes into its answers appears in no file the runs and their report wrote (the
+// database with its WAL, the log, videos and images, the report and its media) and in no output.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -202,6 +203,12 @@ TEST(FaultSuiteTest, FaultsAreRecordedPerCallAndRetryErrorsRerunsOnlyTransientFa
       EXPECT_EQ(runner::ComparableRecord(trial.result), runner::ComparableRecord(old.result)) << label;
     }
   }
+
+  // The report of the run (every failed trial in full, with its dialogue and calls) too.
+  const CommandResult report = RunKecra("report " + db.string() + " --failures 100 -o " + (run_dir / "report.html").string());
+  outputs += report.output;
+  EXPECT_EQ(report.status, 0) << report.output;
+  EXPECT_TRUE(fs::exists(run_dir / "report.html"));
 
   // The key went to the server in every request and came back in its answers; it is in nothing kecra wrote.
   int files = 0;
