@@ -269,7 +269,7 @@ TEST_F(ExportTest, CypherEscapesEveryStringAndHasOneStatementPerNodeAndEdge) {
     } else if (starts("MATCH ")) {
       EXPECT_NE(line.find(")-[:"), std::string::npos) << line;
       EXPECT_NE(line.find("]->(b);"), std::string::npos) << line;
-      EXPECT_NO_THROW((void)json::parse(CypherField(line, "properties")));
+      EXPECT_TRUE(json::accept(CypherField(line, "properties"))) << line;
       ++edges;
     } else {
       EXPECT_TRUE(line.empty() || starts("//") || starts("CREATE INDEX ") || starts("CALL ")) << line;
