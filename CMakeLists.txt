@@ -34,8 +34,14 @@ if(KECRA_FUZZ)
 endif()
 if(KECRA_SANITIZE OR KECRA_FUZZ)
   # Both sanitizers in every kecra object and executable; undefined behaviour aborts, like an
-  # AddressSanitizer report, instead of printing and going on.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  # AddressSanitizer report, instead of printing and going on. Line tables (at least) so that
+  # reports name files and lines, whatever the build type.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set(_kecra_line_tables -gline-tables-only)
+  else()
+    set(_kecra_line_tables -g1)
+  endif()
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer ${_kecra_line_tables})
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -22,7 +22,10 @@ while [ $# -gt 0 ]; do
   esac
 done
 
+# -O1 with line tables only (CMakeLists.txt adds them) rather than -O2 -g: the build takes about
+# a sixth less time on CI's two cores, and reports still name files and lines.
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" \
   -DKECRA_SANITIZE=ON -DKECRA_FUZZ=ON -DKECRA_BUILD_TESTS=ON -DKECRA_BUILD_BENCH=OFF > /dev/null
 cmake --build "$build" -j"$(nproc)"
 [ "$run_tests" -eq 1 ] || exit 0

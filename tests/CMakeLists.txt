@@ -14,6 +14,9 @@ set(KECRA_SLOW_TESTS
   RunnerCliTest.AWorkerThatDiesLeavesACrashRowAndTheSuiteGoesOn
   RunnerCliTest.TwoShardsMergedEqualTheUnshardedRun
   RunnerCliTest.VideosOfFailuresAreH264BesideTheDatabase
+  # tests/motion/manipulation_test: a long sequence (stack, handover, move) in physics, nearly all
+  # of it in MuJoCo, which is not instrumented; the handover alone and each pick-and-place stay.
+  ManipulationTest.LongSequenceStackViaHandoverThenMoveLeftOfPurple
   # tests/harness/table1_physics_test: a hand-written plan for every Table 1 goal, executed in
   # physics (67 families); the same executor and predicates run in the motion and scenario tests.
   Table1PhysicsTest.SingleArmGoalsAreReachable
