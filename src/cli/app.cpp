@@ -35,7 +35,7 @@ int RunApp(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<std::pair<std::unique_ptr<Command>, CLI::App*>> commands;
   for (auto make : {MakeRenderCommand, MakeExecCommand, MakeChatCommand, MakeTrialCommand, MakeLlmCommand, MakeKgCommand, MakePerceiveCommand,
-                    MakeRunCommand, MakeMergeCommand, MakeTableCommand, MakeCompareCommand, MakeTrialsCommand, MakeDemosCommand,
+                    MakeRunCommand, MakeShardsCommand, MakeMergeCommand, MakeTableCommand, MakeCompareCommand, MakeTrialsCommand, MakeDemosCommand,
                     MakeReportCommand}) {
     std::unique_ptr<Command> command = make();
     CLI::App* node = command->Register(app);

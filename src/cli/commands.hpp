@@ -25,6 +25,7 @@ std::unique_ptr<Command> MakePerceiveCommand();
 std::unique_ptr<Command> MakeLlmCommand();
 std::unique_ptr<Command> MakeKgCommand();
 std::unique_ptr<Command> MakeRunCommand();
+std::unique_ptr<Command> MakeShardsCommand();
 std::unique_ptr<Command> MakeMergeCommand();
 std::unique_ptr<Command> MakeTableCommand();
 std::unique_ptr<Command> MakeCompareCommand();

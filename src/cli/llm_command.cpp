@@ -115,6 +115,9 @@ class LlmCommand final : public Command {
       node->add_option("--cache", cache_path_, "SQLite cache file")->required();
     }
     export_->add_option("--out,-o", out_, "File to write (default: standard output)");
+    merge_ = cache->add_subcommand("merge", "Add the entries of cache files (one per shard, say) to one cache; a key present keeps its answer");
+    merge_->add_option("inputs", merge_inputs_, "Cache files to read")->required();
+    merge_->add_option("--out,-o", out_, "The cache to add them to (created if needed)")->required();
     return llm;
   }
 
@@ -198,6 +201,15 @@ class LlmCommand final : public Command {
   }
 
   int RunCache() {
+    if (merge_->parsed()) {
+      const llm::CacheMergeSummary s =
+          llm::MergeCaches(std::vector<std::filesystem::path>(merge_inputs_.begin(), merge_inputs_.end()), out_);
+      std::cout << "merged " << merge_inputs_.size() << " cache files into " << out_ << ": " << s.read << " entries read, " << s.added
+                << " added, " << s.read - s.added << " already there";
+      if (s.differing) std::cout << " (" << s.differing << " of them with another answer: the one there is kept)";
+      std::cout << "\n";
+      return 0;
+    }
     if (!std::filesystem::exists(cache_path_)) {
       throw InputError("no LLM cache file at " + cache_path_);
     }
@@ -241,6 +253,8 @@ class LlmCommand final : public Command {
   CLI::App* stats_ = nullptr;
   CLI::App* export_ = nullptr;
   CLI::App* clear_ = nullptr;
+  CLI::App* merge_ = nullptr;
+  std::vector<std::string> merge_inputs_;
 
   BackendOptions chat_options_;
   std::string model_ = "gpt-4o";

@@ -11,6 +11,7 @@
 #include "kecra/cli/app.hpp"
 #include "kecra/core/error.hpp"
 #include "kecra/core/text.hpp"
+#include "kecra/core/units.hpp"
 #include "kecra/harness/demonstrations.hpp"
 #include "kecra/runner/demos.hpp"
 #include "kecra/runner/results_db.hpp"
@@ -122,6 +123,10 @@ class RunCommand final : public Command {
     cmd->add_flag("--retry-errors", retry_errors_,
                   "With --resume: run again the trials that ended in a transient LLM error (server down, timeout, rate limit, 5xx)");
     cmd->add_option("--video", video_, "Videos of trials: failures, all or none (default: the suite's)");
+    cmd->add_option("--base-url", transport_.base_url,
+                    "The OpenAI-compatible server of every variant (overrides the suite's llm.base_url; not part of the suite's identity)");
+    cmd->add_option("--llm-cache", llm_cache_,
+                    "The record/replay cache file of every variant (overrides llm.cache, e.g. one per shard; not part of the suite's identity)");
     cmd->add_flag("--quiet,-q", quiet_, "No progress output");
     cmd->add_option("--format", format_, "Format of the table printed at the end: md, csv or latex")->capture_default_str();
     return cmd;
@@ -129,7 +134,9 @@ class RunCommand final : public Command {
 
   int Run() override {
     runner::RunOptions options;
-    const runner::Suite suite = runner::LoadSuite(runner::FindSuite(suite_));
+    runner::Suite suite = runner::LoadSuite(runner::FindSuite(suite_));
+    transport_.cache_path = llm_cache_;
+    runner::OverrideLlmTransport(suite, transport_);
     const runner::TableFormat format = FormatOf(format_);
     if (!shard_.empty()) {
       const std::size_t slash = shard_.find('/');
@@ -178,9 +185,53 @@ class RunCommand final : public Command {
   }
 
  private:
-  std::string suite_, shard_, out_, video_, format_ = "md";
+  std::string suite_, shard_, out_, video_, llm_cache_, format_ = "md";
+  runner::LlmTransport transport_;
   int jobs_ = 0;
   bool resume_ = false, retry_errors_ = false, quiet_ = false;
+};
+
+// `kecra shards SUITE N`: how N shards would divide the suite, without running anything.
+class ShardsCommand final : public Command {
+ public:
+  CLI::App* Register(CLI::App& app) override {
+    CLI::App* cmd = app.add_subcommand("shards", "Show how a suite divides into N shards (whole streams, balanced by expected cost); runs nothing");
+    cmd->add_option("suite", suite_, "Suite name under bench/suites/ or a suite file")->required();
+    cmd->add_option("count", count_, "Number of shards")->required();
+    return cmd;
+  }
+  int Run() override {
+    const runner::Suite suite = runner::LoadSuite(runner::FindSuite(suite_));
+    const std::vector<runner::StreamSpec> streams = runner::StreamsOf(suite);
+    if (count_ < 1) throw InputError("shard count " + std::to_string(count_) + " is out of range; expected 1 to the number of streams");
+    int trials = 0;
+    double cost = 0.0;
+    for (const runner::StreamSpec& s : streams) {
+      trials += s.trials;
+      cost += s.expected_cost;
+    }
+    std::vector<std::vector<runner::StreamSpec>> shards;
+    for (int k = 1; k <= count_; ++k) shards.push_back(runner::ShardOf(streams, k, count_));  // throws for a bad count
+    std::cout << "suite " << suite.name << " (" << suite.path.string() << "): " << streams.size() << " streams, " << trials
+              << " trials, expected cost " << Fixed(cost, 1) << "; " << count_ << " shards\n";
+    for (int k = 1; k <= count_; ++k) {
+      int shard_trials = 0;
+      double shard_cost = 0.0;
+      std::vector<std::string> labels;
+      for (const runner::StreamSpec& s : shards[static_cast<std::size_t>(k - 1)]) {
+        shard_trials += s.trials;
+        shard_cost += s.expected_cost;
+        labels.push_back(s.label + " (" + std::to_string(s.trials) + ")");
+      }
+      std::cout << "shard " << k << "/" << count_ << ": " << labels.size() << " streams, " << shard_trials << " trials, cost "
+                << Fixed(shard_cost, 1) << ": " << Join(labels, ", ") << "\n";
+    }
+    return kExitOk;
+  }
+
+ private:
+  std::string suite_;
+  int count_ = 1;
 };
 
 class MergeCommand final : public Command {
@@ -190,21 +241,31 @@ class MergeCommand final : public Command {
     cmd->add_option("inputs", inputs_, "Results databases")->required();
     cmd->add_option("--out,-o", out_, "The merged database (a new file)")->required();
     cmd->add_flag("--force", force_, "Merge runs of different suites or builds");
+    cmd->add_flag("--complete", complete_, "Refuse (and write nothing) unless every trial of the merged streams is there");
     return cmd;
   }
   int Run() override {
     const runner::MergeSummary s = runner::MergeResults(std::vector<fs::path>(inputs_.begin(), inputs_.end()), out_, force_);
+    std::vector<std::string> gaps;
+    if (!s.missing_shards.empty()) gaps.push_back("no input holds shard " + Join(s.missing_shards, ", "));
+    if (s.missing > 0) gaps.push_back(std::to_string(s.missing) + " trials of the merged streams are missing (" + Join(s.incomplete, "; ") + ")");
+    if (complete_ && !s.complete()) {
+      std::error_code ignored;
+      for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(out_ + suffix, ignored);
+      throw InputError("merge: the suite is not complete: " + Join(gaps, "; ") + " (a shard has not finished?); nothing written");
+    }
     std::cout << "merged " << inputs_.size() << " databases into " << out_ << ": " << s.runs << " runs, " << s.trials << " trials, "
               << s.duplicates << " duplicate trials dropped";
     if (s.differing) std::cout << " (" << s.differing << " of them differ from the kept record beyond timings)";
     std::cout << "\n";
+    if (!gaps.empty()) std::cout << "not complete: " << Join(gaps, "; ") << "\n";
     return kExitOk;
   }
 
  private:
   std::vector<std::string> inputs_;
   std::string out_;
-  bool force_ = false;
+  bool force_ = false, complete_ = false;
 };
 
 class TableCommand final : public Command {
@@ -260,6 +321,9 @@ class TrialsCommand final : public Command {
     cmd->add_option("--status", filter_.status, "Only this status (success, goal_not_met, step_cap, ...)");
     cmd->add_option("--category", filter_.category, "Only this category");
     cmd->add_option("--mode", filter_.mode, "Only this mode");
+    cmd->add_flag("--records", records_,
+                  "Print each trial as one JSON line without what differs between identical runs (timings, latencies, run ids): "
+                  "two databases hold the same trials when these lines are equal");
     return cmd;
   }
   int Run() override {
@@ -269,6 +333,13 @@ class TrialsCommand final : public Command {
     RequireFile(db_);
     auto db = runner::ResultsDb::Open(db_, sqlite::Access::kReadOnly);
     int count = 0;
+    if (records_) {
+      for (const runner::StoredTrial& t : db->Trials(filter_)) {
+        std::cout << nlohmann::json{{"stream", t.stream_key}, {"trial", t.result.trial_index}, {"record", runner::ComparableRecord(t.result)}}.dump()
+                  << "\n";
+      }
+      return kExitOk;
+    }
     for (const runner::StoredTrial& t : db->Trials(filter_)) {
       const harness::TrialResult& r = t.result;
       std::string detail = r.detail;
@@ -285,6 +356,7 @@ class TrialsCommand final : public Command {
  private:
   std::string db_;
   runner::TrialFilter filter_;
+  bool records_ = false;
 };
 
 class DemosCommand final : public Command {
@@ -313,6 +385,7 @@ class DemosCommand final : public Command {
 }  // namespace
 
 std::unique_ptr<Command> MakeRunCommand() { return std::make_unique<RunCommand>(); }
+std::unique_ptr<Command> MakeShardsCommand() { return std::make_unique<ShardsCommand>(); }
 std::unique_ptr<Command> MakeMergeCommand() { return std::make_unique<MergeCommand>(); }
 std::unique_ptr<Command> MakeTableCommand() { return std::make_unique<TableCommand>(); }
 std::unique_ptr<Command> MakeCompareCommand() { return std::make_unique<CompareCommand>(); }

@@ -109,10 +109,11 @@ void ResponseCache::Store(const CacheEntry& entry) {
   std::lock_guard<std::mutex> lock(mutex_);
   AsCacheError([&] {
     sqlite::Statement insert(*db_,
-                             "INSERT OR IGNORE INTO llm_cache(key, endpoint, model, request, response) "
-                             "VALUES(?, ?, ?, ?, ?)");
+                             "INSERT OR IGNORE INTO llm_cache(key, endpoint, model, request, response, created_at) "
+                             "VALUES(?, ?, ?, ?, ?, coalesce(?, strftime('%Y-%m-%dT%H:%M:%fZ','now')))");
     insert.Bind(1, entry.key).Bind(2, entry.endpoint).Bind(3, entry.model);
     insert.Bind(4, entry.request).Bind(5, entry.response);
+    if (!entry.created_at.empty()) insert.Bind(6, entry.created_at);
     insert.Step();
   });
   ++counters_.writes;
@@ -149,6 +150,34 @@ void ResponseCache::ForEach(const std::function<void(const CacheEntry&)>& visit)
                            select->Text(3), select->Text(4), select->Text(5)};
     visit(entry);
   }
+}
+
+CacheMergeSummary MergeCaches(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& out) {
+  if (inputs.empty()) throw InputError("cache merge: no input cache files");
+  std::error_code ignored;
+  for (const std::filesystem::path& input : inputs) {
+    if (!std::filesystem::is_regular_file(input)) throw InputError("cache merge: no LLM cache file at " + input.string());
+    if (std::filesystem::equivalent(input, out, ignored)) {
+      throw InputError("cache merge: " + input.string() + " is both an input and the output");
+    }
+  }
+  std::vector<std::unique_ptr<ResponseCache>> sources;
+  for (const std::filesystem::path& input : inputs) sources.push_back(ResponseCache::Open(input));  // all readable before writing
+  std::unique_ptr<ResponseCache> merged = ResponseCache::Open(out);
+  CacheMergeSummary summary;
+  for (const std::unique_ptr<ResponseCache>& source : sources) {
+    source->ForEach([&](const CacheEntry& entry) {
+      ++summary.read;
+      const std::optional<std::string> present = merged->Lookup(entry.key);
+      if (!present) {
+        merged->Store(entry);
+        ++summary.added;
+      } else if (*present != entry.response) {
+        ++summary.differing;
+      }
+    });
+  }
+  return summary;
 }
 
 std::int64_t ResponseCache::Clear() {

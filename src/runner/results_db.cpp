@@ -6,6 +6,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <map>
+#include <set>
 #include <ctime>
 #include <opencv2/core/version.hpp>
 
@@ -508,6 +511,27 @@ MergeSummary MergeResults(const std::vector<fs::path>& inputs, const fs::path& o
         ++summary.duplicates;
         summary.differing += kept[id] != ComparableRecord(t.result);
       }
+    }
+  }
+  std::set<std::string> shards;  // "K/N" of every input run
+  int shard_count = 0;
+  for (const std::vector<RunRecord>& input_runs : runs) {
+    for (const RunRecord& run : input_runs) {
+      shards.insert(run.shard);
+      const std::size_t slash = run.shard.find('/');
+      if (slash != std::string::npos) shard_count = std::max(shard_count, std::atoi(run.shard.c_str() + slash + 1));
+    }
+  }
+  for (int k = 1; k <= shard_count; ++k) {
+    const std::string shard = std::to_string(k) + "/" + std::to_string(shard_count);
+    if (!shards.count(shard)) summary.missing_shards.push_back(shard);
+  }
+  for (const StreamRecord& stream : merged->Streams()) {
+    int present = 0;
+    for (int i = stream.first; i < stream.first + stream.trials; ++i) present += kept.count(stream.key + "|" + std::to_string(i)) > 0;
+    if (present < stream.trials) {
+      summary.missing += stream.trials - present;
+      summary.incomplete.push_back(stream.key + ": " + std::to_string(present) + " of " + std::to_string(stream.trials) + " trials");
     }
   }
   return summary;

@@ -277,11 +277,23 @@ json ResolvedSuite(const Suite& suite) {
           {"video", NameOf(kVideoPolicyNames, suite.video)}};
 }
 
+void OverrideLlmTransport(Suite& suite, const LlmTransport& transport) {
+  for (SuiteVariant& v : suite.variants) {
+    if (!transport.base_url.empty()) v.llm.base_url = transport.base_url;
+    if (!transport.cache_path.empty()) v.llm.cache_path = transport.cache_path;
+  }
+}
+
 std::string SuiteHash(const Suite& suite) {
   json resolved = ResolvedSuite(suite);
   resolved.erase("path");
   resolved.erase("description");
   resolved.erase("video");  // videos do not change results
+  for (json& variant : resolved["variants"]) {
+    // Where the answers come from, not what they are: a cluster's shards each have their own
+    // cache file, and a server may move between a run and its resumption.
+    for (const char* transport : {"base_url", "cache", "cache_mode", "timeout_s"}) variant["llm"].erase(transport);
+  }
   return Sha256Hex(resolved.dump());
 }
 

@@ -256,8 +256,53 @@ TEST(RunnerCliTest, TwoShardsMergedEqualTheUnshardedRun) {
     return out;
   };
   EXPECT_EQ(without_source(same_table.output), without_source(reference_table.output));
+  // The same rows as a user compares them: `kecra trials --records`, one JSON line per trial.
+  const CommandResult records = RunKecra("trials --records " + merged.string());
+  ASSERT_EQ(records.status, 0) << records.output;
+  EXPECT_EQ(std::count(records.output.begin(), records.output.end(), '\n'), 18) << records.output;
+  EXPECT_EQ(records.output, RunKecra("trials --records " + Reference().string()).output);
+  EXPECT_EQ(json::parse(records.output.substr(0, records.output.find('\n'))).at("record").count("wall_s"), 0u);
   const CommandResult again = RunKecra("merge " + a.string() + " -o " + merged.string());
   EXPECT_EQ(again.status, 2) << again.output;
+  // One shard alone lacks the other's trials: said, and with --complete refused.
+  const fs::path half = Scratch() / "half.db";
+  const CommandResult partial = RunKecra("merge " + a.string() + " -o " + half.string());
+  ASSERT_EQ(partial.status, 0) << partial.output;
+  EXPECT_NE(partial.output.find("not complete: no input holds shard 2/2"), std::string::npos) << partial.output;
+  const CommandResult refused = RunKecra("merge --complete " + a.string() + " -o " + (Scratch() / "refused.db").string());
+  EXPECT_EQ(refused.status, 2) << refused.output;
+  EXPECT_NE(refused.output.find("the suite is not complete: no input holds shard 2/2"), std::string::npos) << refused.output;
+  EXPECT_FALSE(fs::exists(Scratch() / "refused.db"));
+  const CommandResult whole = RunKecra("merge --complete " + a.string() + " " + b.string() + " -o " + (Scratch() / "whole.db").string());
+  EXPECT_EQ(whole.status, 0) << whole.output;
+  EXPECT_EQ(whole.output.find("not complete"), std::string::npos) << whole.output;
+}
+
+TEST(RunnerCliTest, ShardsShowsTheDivisionAndAShardKeepsItsOwnCache) {
+  const CommandResult plan = RunKecra("shards smoke 3");
+  ASSERT_EQ(plan.status, 0) << plan.output;
+  EXPECT_NE(plan.output.find("9 streams, 18 trials"), std::string::npos) << plan.output;
+  int trials = 0, lines = 0;
+  std::istringstream in(plan.output);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("shard ", 0) != 0) continue;
+    ++lines;
+    trials += std::stoi(line.substr(line.find("streams, ") + 9));
+  }
+  EXPECT_EQ(lines, 3) << plan.output;
+  EXPECT_EQ(trials, 18) << plan.output;
+  // Each shard's cache is its own file, given at run time; the suite is the same suite.
+  const fs::path db = Scratch() / "cached_shard.db", cache = Scratch() / "shard3.cache";
+  const CommandResult run = RunKecra("run smoke --quiet --jobs 1 --shard 3/3 --llm-cache " + cache.string() + " --out " + db.string());
+  ASSERT_EQ(run.status, 0) << run.output;
+  const CommandResult stats = RunKecra("llm cache stats --cache " + cache.string());
+  ASSERT_EQ(stats.status, 0) << stats.output;
+  EXPECT_EQ(stats.output.find(": 0 entries"), std::string::npos) << stats.output;
+  const CommandResult merged = RunKecra("llm cache merge " + cache.string() + " -o " + (Scratch() / "all.cache").string());
+  ASSERT_EQ(merged.status, 0) << merged.output;
+  EXPECT_NE(merged.output.find(" added, 0 already there"), std::string::npos) << merged.output;
+  const CommandResult resumed = RunKecra("run smoke --quiet --shard 3/3 --resume --out " + db.string());  // no cache now: the same suite
+  EXPECT_EQ(resumed.status, 0) << resumed.output;
 }
 
 TEST(RunnerCliTest, VideosOfFailuresAreH264BesideTheDatabase) {
@@ -376,6 +421,10 @@ TEST(RunnerCliTest, BadInputIsOneLineAndExitStatus2) {
       {"run smoke --shard 3/2 --out " + out, "shard 3/2 is out of range"},
       {"run smoke --shard two --out " + out, "--shard 'two' is not K/N"},
       {"run smoke --shard 10/10 --out " + out, "10 shards for 9 streams"},
+      {"shards smoke 10", "10 shards for 9 streams"},
+      {"shards no_such_suite 2", "suite 'no_such_suite' not found"},
+      {"shards smoke 0", "shard count 0 is out of range"},
+      {"merge --complete " + Reference().string() + " -o " + Reference().string(), "exists"},
       {"run smoke --video sometimes --out " + out, "unknown --video 'sometimes'"},
       {"run smoke --out " + Reference().string(), "pass --resume to continue it"},
       {"run table1 --resume --out " + Reference().string(), "holds a run of another suite"},

@@ -153,6 +153,36 @@ TEST(ResponseCacheTest, AnExistingKeyKeepsItsFirstAnswer) {
   EXPECT_FALSE(cache->Lookup("other").has_value());
 }
 
+TEST(ResponseCacheTest, MergedCachesHoldEveryKeyOnceWithItsFirstAnswerAndTime) {
+  const auto dir = testing::FreshTempDir();
+  {
+    auto a = ResponseCache::Open(dir / "shard1.sqlite");
+    a->Store({"k1", "chat/completions", "m", "{}", "one", "2026-01-02T03:04:05.000Z"});
+    a->Store({"k2", "embeddings", "e", "{}", "two", ""});
+    auto b = ResponseCache::Open(dir / "shard2.sqlite");
+    b->Store({"k2", "embeddings", "e", "{}", "two", ""});               // the same answer twice
+    b->Store({"k1", "chat/completions", "m", "{}", "other", ""});       // another answer: the first is kept
+    b->Store({"k3", "chat/completions", "m", "{}", "three", ""});
+  }
+  const CacheMergeSummary s = MergeCaches({dir / "shard1.sqlite", dir / "shard2.sqlite"}, dir / "all.sqlite");
+  EXPECT_EQ(s.read, 5);
+  EXPECT_EQ(s.added, 3);
+  EXPECT_EQ(s.differing, 1);
+  auto merged = ResponseCache::Open(dir / "all.sqlite");
+  EXPECT_EQ(merged->Lookup("k1").value(), "one");
+  EXPECT_EQ(merged->Lookup("k3").value(), "three");
+  std::string created;
+  merged->ForEach([&created](const CacheEntry& e) {
+    if (e.key == "k1") created = e.created_at;
+  });
+  EXPECT_EQ(created, "2026-01-02T03:04:05.000Z");
+  // Again into the same output: nothing new.
+  EXPECT_EQ(MergeCaches({dir / "shard2.sqlite"}, dir / "all.sqlite").added, 0);
+  EXPECT_THROW(MergeCaches({dir / "missing.sqlite"}, dir / "x.sqlite"), InputError);
+  EXPECT_THROW(MergeCaches({dir / "all.sqlite"}, dir / "all.sqlite"), InputError);
+  EXPECT_THROW(MergeCaches({}, dir / "x.sqlite"), InputError);
+}
+
 TEST(ResponseCacheTest, CachingEmbedderServesTheSameVectorsFromTheCache) {
   const auto dir = testing::FreshTempDir();
   auto cache = ResponseCache::Open(dir / "cache.sqlite");

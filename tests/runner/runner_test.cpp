@@ -95,6 +95,30 @@ TEST(SuiteTest, DefaultsAreFilledIn) {
   EXPECT_EQ(ResolvedSuite(suite)["variants"][0]["llm"]["model"], "reference-planner-v1");
 }
 
+TEST(SuiteTest, TheModelsTransportIsRecordedButNotPartOfTheSuitesIdentity) {
+  Suite suite = LoadSuite(FindSuite("ablations"));
+  for (SuiteVariant& v : suite.variants) v.llm.backend = "openai";
+  const std::string hash = SuiteHash(suite);
+  OverrideLlmTransport(suite, {"http://gpu-node:8000/v1", "cache/shard-2.db"});
+  for (const SuiteVariant& v : suite.variants) {
+    EXPECT_EQ(v.llm.base_url, "http://gpu-node:8000/v1");
+    EXPECT_EQ(v.llm.cache_path, "cache/shard-2.db");
+  }
+  suite.variants[0].llm.timeout_s = 30;
+  suite.variants[0].llm.cache_mode = llm::CacheMode::kReplay;
+  EXPECT_EQ(SuiteHash(suite), hash);
+  EXPECT_EQ(ResolvedSuite(suite)["variants"][1]["llm"]["cache"], "cache/shard-2.db");  // recorded all the same
+  OverrideLlmTransport(suite, {});  // empty fields change nothing
+  EXPECT_EQ(suite.variants[1].llm.base_url, "http://gpu-node:8000/v1");
+  // What the model is, and how it is asked, is the suite's identity.
+  Suite other_model = suite;
+  other_model.variants[0].llm.model = "llama-3-70b";
+  EXPECT_NE(SuiteHash(other_model), hash);
+  Suite other_seed = suite;
+  other_seed.variants[2].llm.seed = 7;
+  EXPECT_NE(SuiteHash(other_seed), hash);
+}
+
 TEST(SuiteTest, ErrorsNameTheLineAndWhatWasExpected) {
   const TempDir dir;
   const std::string file = dir.File("suite.yaml").string();
@@ -382,6 +406,20 @@ TEST(MergeTest, ShardsCombineOnceEachAndOtherSuitesAreRefused) {
   }
   EXPECT_FALSE(fs::exists(dir.path() / "x.db"));
   EXPECT_EQ(MergeResults({a, other}, dir.path() / "forced.db", true).trials, 2);
+  EXPECT_TRUE(s.complete());
+  // A stream that lists three trials and holds two (a shard that was stopped) is said to be short.
+  {
+    auto da = ResultsDb::Open(a);
+    StreamRecord stream;
+    stream.key = "|single_arm|kecra|m";
+    stream.trials = 3;
+    da->AddStreams({stream});
+  }
+  const MergeSummary short_of_one = MergeResults({a}, dir.path() / "short.db", false);
+  EXPECT_EQ(short_of_one.missing, 1);
+  ASSERT_EQ(short_of_one.incomplete.size(), 1u);
+  EXPECT_EQ(short_of_one.incomplete[0], "|single_arm|kecra|m: 2 of 3 trials");
+  EXPECT_FALSE(short_of_one.complete());
 }
 
 harness::Demonstration Demo(const std::string& category, const std::string& family) {

@@ -17,6 +17,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "kecra/llm/chat_model.hpp"
 #include "kecra/llm/embedder.hpp"
@@ -76,7 +77,8 @@ class ResponseCache {
 
   // The stored answer JSON for `key`, or nothing.
   std::optional<std::string> Lookup(const std::string& key);
-  // Stores an answer; a key that is already present keeps its first answer.
+  // Stores an answer (created now, or at `entry.created_at` when given); a key that is already
+  // present keeps its first answer.
   void Store(const CacheEntry& entry);
   // Counts of the stored entries plus this object's hits, misses and writes.
   CacheStats Stats();
@@ -96,6 +98,18 @@ class ResponseCache {
   std::mutex mutex_;  // guards db_ and counters_
   CacheStats counters_;
 };
+
+// What MergeCaches did.
+struct CacheMergeSummary {
+  std::int64_t read = 0;       // entries in the inputs
+  std::int64_t added = 0;      // entries the output did not hold before
+  std::int64_t differing = 0;  // keys already present with another answer (the first kept)
+};
+
+// Adds every entry of the `inputs` (per-shard caches of a cluster run, say) to the cache at `out`,
+// created if needed; a key already there keeps its answer and creation time. Throws InputError
+// for a missing input or an input that is the output, CacheError for a file that is no cache.
+CacheMergeSummary MergeCaches(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& out);
 
 // A ChatModel that answers from a ResponseCache and records the backend's successful answers.
 // Errors are never recorded.

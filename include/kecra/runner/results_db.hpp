@@ -145,11 +145,18 @@ struct MergeSummary {
   int trials = 0;           // trials in the merged database
   int duplicates = 0;       // trials found in more than one input (kept once: the first)
   int differing = 0;        // of those, duplicates whose records differ beyond timings
+  int missing = 0;          // trials the merged streams list that no input holds
+  std::vector<std::string> incomplete;  // those streams, as "KEY: 3 of 4 trials"
+  std::vector<std::string> missing_shards;  // shards "K/N" of the inputs' runs that no input holds
+  // Whether the merge holds the whole suite: every shard, every trial of its streams.
+  bool complete() const { return missing == 0 && missing_shards.empty(); }
 };
 
 // Merges results databases (shards run anywhere) into a new database `out` (it must not exist):
 // every run, stream and trial, each (stream, trial index) once. Throws InputError, writing
 // nothing, for inputs of different suites or builds unless `force`, or for an `out` that exists.
+// The summary names the shards of N that no input holds and counts the trials the merged
+// streams lack (a shard that has not finished).
 MergeSummary MergeResults(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& out, bool force);
 
 // A trial record without what differs between identical runs (timings, LLM latencies, the

@@ -85,10 +85,23 @@ std::vector<StreamSpec> StreamsOf(const Suite& suite);
 // shard outside [1, count] or more shards than streams.
 std::vector<StreamSpec> ShardOf(const std::vector<StreamSpec>& streams, int shard, int count);
 
+// Where a suite's model is reached and its answers are kept, given at run time (a cluster job
+// knows its server's address and its own cache file only then). Empty fields change nothing.
+struct LlmTransport {
+  std::string base_url;              // the OpenAI-compatible server, e.g. http://gpu-node:8000/v1
+  std::filesystem::path cache_path;  // the record/replay cache file
+};
+
+// Sets `transport`'s non-empty fields in every variant of `suite` (the suite's own settings and
+// each ablation). They are not part of SuiteHash: results of one suite stay one suite.
+void OverrideLlmTransport(Suite& suite, const LlmTransport& transport);
+
 // The suite resolved (every default filled in) as JSON: what a results database records, and
 // what its identity hash is computed from.
 nlohmann::json ResolvedSuite(const Suite& suite);
-// SHA-256 hex of ResolvedSuite's compact dump with the path left out.
+// SHA-256 hex of ResolvedSuite's compact dump without what cannot change a trial's result: the
+// path, the description, the video policy and the transport of each variant's model (its base
+// URL, cache file, cache mode and per-attempt timeout). Resume and merge compare it.
 std::string SuiteHash(const Suite& suite);
 
 }  // namespace kecra::runner
