@@ -30,6 +30,7 @@ packages=(
   python3-networkx graphviz sqlite3
   gnuplot-nox chromium chromium-driver python3-selenium
   clang libclang-rt-14-dev
+  slurm-wlm munge
 )
 
 if [ "$(id -u)" -eq 0 ]; then sudo_cmd=(); else sudo_cmd=(sudo); fi

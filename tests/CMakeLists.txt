@@ -58,3 +58,7 @@ foreach(component core vocab graph sim motion dialogue scenario render perceptio
     add_subdirectory(${component})
   endif()
 endforeach()
+# The cluster scripts under scripts/slurm/, through the kecra binary.
+if(NOT "cli" IN_LIST KECRA_SKIP_COMPONENTS)
+  add_subdirectory(slurm)
+endif()

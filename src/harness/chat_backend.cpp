@@ -52,6 +52,7 @@ std::unique_ptr<ChatBackend> ChatBackend::Open(const LlmSettings& s) {
   out->seed_ = s.seed;
   out->model_name_ = ModelNameOf(s);
   std::unique_ptr<llm::ChatModel> backend = replay ? nullptr : MakeBackend(s);
+  out->model_description_ = backend ? backend->Describe() : "replayed answers of " + out->model_name_;
   std::unique_ptr<llm::Embedder> embedder = MakeEmbedder(s);
   if (s.cache_path.empty() || s.backend == "reference") {
     // The offline embedder is cheap and deterministic: it is never cached.
@@ -72,6 +73,7 @@ std::unique_ptr<ChatBackend> ChatBackend::Wrap(std::unique_ptr<llm::ChatModel> m
   if (!model) throw InputError("ChatBackend::Wrap: no chat model");
   std::unique_ptr<ChatBackend> out(new ChatBackend());
   out->chat_ = std::move(model);
+  out->model_description_ = out->chat_->Describe();
   out->embedder_ = std::make_unique<llm::OfflineEmbedder>();
   out->model_name_ = std::move(model_name);
   out->seed_ = seed;

@@ -105,7 +105,7 @@ TrialResult RunTrial(Workbench& bench, const TrialRequest& request, const CellOp
   result.layout_seed = spec.layout_seed;
   result.instruction = spec.instruction;
   result.mode = agent::AgentModeName(options.mode);
-  result.model = bench.chat().Describe();
+  result.model = bench.chat().model_description();
   result.against_convention = spec.scenario->preferences.against_convention;
   try {
     Cell cell(bench, *spec.scenario, spec.layout_seed, options);

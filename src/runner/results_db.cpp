@@ -451,6 +451,7 @@ json ComparableRecord(const harness::TrialResult& result) {
       call.erase("latency_s");
       call.erase("attempts");
       call.erase("faults");
+      call.erase("from_cache");  // a cached answer is the answer recorded earlier
     }
     for (json& execution : record["episode"]["executions"]) {
       if (execution.contains("report")) {

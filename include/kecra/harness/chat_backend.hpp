@@ -49,8 +49,12 @@ class ChatBackend {
   const std::string& model_name() const { return model_name_; }
   // The seed sent with every request (the reference planner's seed).
   std::uint64_t seed() const { return seed_; }
-  // For records, e.g. "reference planner (seed 1)" or "openai gpt-4o at http://... (cache replay)".
+  // The whole chain for people, e.g. "cached(read-write, cache.db, reference planner (...))".
   std::string Describe() const { return chat_->Describe(); }
+  // The model that answers, without the cache in front of it (where answers are kept is not what
+  // they are): "reference planner (...)", "openai(http://...)", or for replay only
+  // "replayed answers of MODEL_NAME". What trial records name.
+  const std::string& model_description() const { return model_description_; }
 
  private:
   ChatBackend() = default;
@@ -58,6 +62,7 @@ class ChatBackend {
   std::unique_ptr<llm::ChatModel> chat_;
   std::unique_ptr<llm::Embedder> embedder_;
   std::string model_name_;
+  std::string model_description_;
   std::uint64_t seed_ = 1;
 };
 

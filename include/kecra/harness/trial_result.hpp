@@ -94,7 +94,7 @@ struct TrialResult {
   std::uint64_t layout_seed = 0;
   std::string instruction;
   std::string mode;         // "kecra", "no-kg", "prompt-only"
-  std::string model;        // the chat model, as it describes itself
+  std::string model;        // the chat model, as it describes itself (without the cache in front of it)
   std::string operator_description;
   // The family wants a word read against the system prompt's convention (reports count it apart).
   bool against_convention = false;

@@ -160,7 +160,8 @@ struct MergeSummary {
 MergeSummary MergeResults(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& out, bool force);
 
 // A trial record without what differs between identical runs (timings, LLM latencies, the
-// run it was written by): what "the same trial rows" means.
+// transport's attempts and faults, whether an answer came from the cache, the run it was written
+// by): what "the same trial rows" means.
 nlohmann::json ComparableRecord(const harness::TrialResult& result);
 
 // The current UTC time as "2026-12-17T04:05:06Z".
