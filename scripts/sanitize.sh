@@ -2,7 +2,9 @@
 # Builds the whole project and its tests with AddressSanitizer (LeakSanitizer on) and
 # UndefinedBehaviorSanitizer (clang, -DKECRA_SANITIZE=ON) into build-asan/ and runs the test suite
 # there, leaving out the tests labelled slow (too long under the sanitizers; tests/CMakeLists.txt
-# lists them with the reason) and browser (headless Chromium, none of kecra's code runs in it).
+# lists them with the reason), browser (headless Chromium, none of kecra's code runs in it) and
+# slurm (shell scripts around whole smoke suites on Slurm; the runner code they drive runs under
+# the sanitizers in tests/runner and tests/cli).
 # The folder is configured with -DKECRA_FUZZ=ON too, so it also holds the fuzz targets:
 # `scripts/fuzz.sh --build build-asan` then compiles nothing again. A sanitizer report fails the
 # test it happens in (the process aborts), in the test binaries and in the kecra they start.

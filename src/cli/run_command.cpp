@@ -191,6 +191,17 @@ class RunCommand final : public Command {
   bool resume_ = false, retry_errors_ = false, quiet_ = false;
 };
 
+// "9 streams, 18 trials, expected cost 26.4".
+std::string Totals(const std::vector<runner::StreamSpec>& streams) {
+  int trials = 0;
+  double cost = 0.0;
+  for (const runner::StreamSpec& s : streams) {
+    trials += s.trials;
+    cost += s.expected_cost;
+  }
+  return std::to_string(streams.size()) + " streams, " + std::to_string(trials) + " trials, expected cost " + Fixed(cost, 1);
+}
+
 // `kecra shards SUITE N`: how N shards would divide the suite, without running anything.
 class ShardsCommand final : public Command {
  public:
@@ -204,27 +215,14 @@ class ShardsCommand final : public Command {
     const runner::Suite suite = runner::LoadSuite(runner::FindSuite(suite_));
     const std::vector<runner::StreamSpec> streams = runner::StreamsOf(suite);
     if (count_ < 1) throw InputError("shard count " + std::to_string(count_) + " is out of range; expected 1 to the number of streams");
-    int trials = 0;
-    double cost = 0.0;
-    for (const runner::StreamSpec& s : streams) {
-      trials += s.trials;
-      cost += s.expected_cost;
-    }
     std::vector<std::vector<runner::StreamSpec>> shards;
     for (int k = 1; k <= count_; ++k) shards.push_back(runner::ShardOf(streams, k, count_));  // throws for a bad count
-    std::cout << "suite " << suite.name << " (" << suite.path.string() << "): " << streams.size() << " streams, " << trials
-              << " trials, expected cost " << Fixed(cost, 1) << "; " << count_ << " shards\n";
+    std::cout << "suite " << suite.name << " (" << suite.path.string() << "): " << Totals(streams) << "; " << count_ << " shards\n";
     for (int k = 1; k <= count_; ++k) {
-      int shard_trials = 0;
-      double shard_cost = 0.0;
+      const std::vector<runner::StreamSpec>& shard = shards[static_cast<std::size_t>(k - 1)];
       std::vector<std::string> labels;
-      for (const runner::StreamSpec& s : shards[static_cast<std::size_t>(k - 1)]) {
-        shard_trials += s.trials;
-        shard_cost += s.expected_cost;
-        labels.push_back(s.label + " (" + std::to_string(s.trials) + ")");
-      }
-      std::cout << "shard " << k << "/" << count_ << ": " << labels.size() << " streams, " << shard_trials << " trials, cost "
-                << Fixed(shard_cost, 1) << ": " << Join(labels, ", ") << "\n";
+      for (const runner::StreamSpec& s : shard) labels.push_back(s.label + " (" + std::to_string(s.trials) + ")");
+      std::cout << "shard " << k << "/" << count_ << ": " << Totals(shard) << ": " << Join(labels, ", ") << "\n";
     }
     return kExitOk;
   }
