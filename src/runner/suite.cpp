@@ -19,12 +19,17 @@ namespace {
 
 const std::vector<std::string> kSettingKeys = {"modes", "llm", "perception", "memory", "demonstrations", "demonstrations_per_prompt"};
 
-// Relative wall time of a trial by category and mode, for scheduling and shards only (rough:
-// the Table 1 run at 84696ad measured 0.37 / 1.15 / 2.24 s per full-mode trial and 0.33 / 1.02 /
-// 1.15 s per prompt-only trial on the development VM; results never depend on these numbers).
+// Relative wall time of a trial by category and mode (a single-arm kecra trial is 1), for
+// scheduling and shards only; results never depend on these numbers. Measured: the mean
+// `timings.total_s` per cell of results/table1.db (the Table 1 run of 900 trials, reference
+// planner, rendered perception, 2 workers on the 2-core development VM): single-arm 1.54 /
+// 1.49 / 1.08 s, cross-arm 4.02 / 4.11 / 3.15 s, long-horizon 8.00 / 7.55 / 4.27 s for kecra /
+// no-kg / prompt-only. Physics dominates them; a remote model adds its latency per call.
 double TrialCost(scenario::Category category, agent::AgentMode mode) {
-  const double by_category = category == scenario::Category::kSingleArm ? 1.0 : category == scenario::Category::kCrossArm ? 2.0 : 2.5;
-  return by_category * (mode == agent::AgentMode::kPromptOnly ? 0.4 : 1.0);
+  constexpr double kCost[3][3] = {{1.0, 0.97, 0.70}, {2.61, 2.67, 2.05}, {5.19, 4.90, 2.77}};  // [category][mode]
+  const int row = category == scenario::Category::kSingleArm ? 0 : category == scenario::Category::kCrossArm ? 1 : 2;
+  const int column = mode == agent::AgentMode::kKecra ? 0 : mode == agent::AgentMode::kNoKg ? 1 : 2;
+  return kCost[row][column];
 }
 
 // The settings keys of `node` (the suite's top level or a variant) applied over `v`.

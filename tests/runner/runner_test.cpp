@@ -167,6 +167,16 @@ TEST(ShardTest, ShardsPartitionTheStreamsByCost) {
     for (const StreamSpec& s : streams) heaviest_stream = std::max(heaviest_stream, s.expected_cost);
     EXPECT_LE(*std::max_element(loads.begin(), loads.end()) - *std::min_element(loads.begin(), loads.end()), heaviest_stream + 1e-9);
   }
+  // The measured order of costs: long-horizon over cross-arm over single-arm, prompt-only (one
+  // execution, no review rounds) the cheapest of each category.
+  std::map<std::string, double> per_trial;
+  for (const StreamSpec& s : streams) per_trial[scenario::CategoryName(s.category) + std::string(" ") + agent::AgentModeName(s.mode)] = s.expected_cost / s.trials;
+  EXPECT_GT(per_trial.at("long_horizon kecra"), 2 * per_trial.at("single_arm kecra"));
+  EXPECT_GT(per_trial.at("cross_arm kecra"), per_trial.at("single_arm kecra"));
+  EXPECT_GT(per_trial.at("long_horizon kecra"), per_trial.at("cross_arm kecra"));
+  for (const char* category : {"single_arm", "cross_arm", "long_horizon"}) {
+    EXPECT_LT(per_trial.at(category + std::string(" prompt-only")), per_trial.at(category + std::string(" kecra"))) << category;
+  }
   EXPECT_THROW(ShardOf(streams, 0, 2), InputError);
   EXPECT_THROW(ShardOf(streams, 3, 2), InputError);
   try {

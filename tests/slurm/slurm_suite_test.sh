@@ -79,6 +79,8 @@ step "submit again with per-shard caches; cancel task 2 after its first trial"
 out="$("$submit" smoke --shards 3 --cpus 1 --run-dir "$work/run2" --kecra "$kecra" --cache-per-shard)"
 array="$(array_of "$out")" merge="$(merge_of "$out")"
 shard2="$work/run2/shards/shard-2-of-3.db"
+shard2_trials="$(sed -n 's|^ *shard 2/3: [0-9]* streams, \([0-9]*\) trials.*|\1|p' <<< "$out")"
+[ -n "$shard2_trials" ] || fail "submit did not show shard 2's trials: $out"
 deadline=$((SECONDS + 120))
 until [ "$(trials_in "$shard2")" -ge 1 ]; do
   [ $SECONDS -lt $deadline ] || fail "task 2 wrote no trial in 120 s (state $(state "${array}_2"))"
@@ -96,8 +98,9 @@ s="$(wait_done "$merge" 60)"
 [ "$s" = CANCELLED ] || fail "the merge job is $s after a cancelled shard, not CANCELLED (its afterok can never be met)"
 [ ! -e "$work/run2/merged.db" ] || fail "a merged database exists although shard 2 was cancelled"
 cut_at="$(trials_in "$shard2")"
-{ [ "$cut_at" -ge 1 ] && [ "$cut_at" -lt 6 ]; } || fail "shard 2 holds $cut_at of its 6 trials after scancel (expected 1 to 5)"
-step "task 2 cancelled after $cut_at of 6 trials; the merge job was cancelled"
+{ [ "$cut_at" -ge 1 ] && [ "$cut_at" -lt "$shard2_trials" ]; } ||
+  fail "shard 2 holds $cut_at of its $shard2_trials trials after scancel (expected some, not all)"
+step "task 2 cancelled after $cut_at of $shard2_trials trials; the merge job was cancelled"
 
 out="$("$submit" --resubmit 2 --run-dir "$work/run2")"
 echo "$out"

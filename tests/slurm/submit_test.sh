@@ -49,7 +49,8 @@ expect 0 "would run: sbatch --parsable --job-name kecra-smoke --array 2,3" --res
 # A dry run shows both submissions and the division, and writes nothing.
 expect 0 "--array 1-3 --cpus-per-task 2" smoke --shards 3 --run-dir "$work/dry" --kecra "$kecra" --dry-run
 expect 0 "--dependency afterok:ARRAY_JOB --kill-on-invalid-dep=yes" smoke --shards 3 --run-dir "$work/dry" --kecra "$kecra" --dry-run
-expect 0 "shard 3/3: 3 streams, 6 trials" smoke --shards 3 --run-dir "$work/dry" --kecra "$kecra" --dry-run
+expect 0 "9 streams, 18 trials" smoke --shards 3 --run-dir "$work/dry" --kecra "$kecra" --dry-run
+expect 0 "shard 3/3: " smoke --shards 3 --run-dir "$work/dry" --kecra "$kecra" --dry-run
 expect 0 "--account lab $repo/scripts/slurm/shard.sbatch" smoke --shards 3 --run-dir "$work/dry" --kecra "$kecra" --dry-run -- --account lab
 if [ -e "$work/dry" ]; then echo "FAIL: a dry run created $work/dry"; failures=$((failures + 1)); fi
 
