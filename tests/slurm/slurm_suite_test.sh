@@ -87,6 +87,11 @@ until [ "$(trials_in "$shard2")" -ge 1 ]; do
   sleep 0.2
 done
 [ "$(state "${array}_2")" = RUNNING ] || fail "task 2 is $(state "${array}_2") after its first trial, not RUNNING: nothing to cancel"
+set +e
+twice="$("$submit" --resubmit 2 --run-dir "$work/run2" 2>&1)"
+rc=$?
+set -e
+{ [ "$rc" = 2 ] && grep -q "shard 2 is still RUNNING" <<< "$twice"; } || fail "a resubmission of the running shard 2 was not refused (exit $rc): $twice"
 scancel "${array}_2"
 s="$(wait_done "${array}_2" 120)"
 [ "$s" = CANCELLED ] || fail "task 2 ended $s after scancel, not CANCELLED"
