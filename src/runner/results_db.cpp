@@ -7,9 +7,9 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <ctime>
 #include <map>
 #include <set>
-#include <ctime>
 #include <opencv2/core/version.hpp>
 
 #include "kecra/core/build_info.hpp"
@@ -523,6 +523,7 @@ MergeSummary MergeResults(const std::vector<fs::path>& inputs, const fs::path& o
       if (slash != std::string::npos) shard_count = std::max(shard_count, std::atoi(run.shard.c_str() + slash + 1));
     }
   }
+  if (shard_count > kMaxShardCount) shard_count = 0;  // not a count kecra writes (a damaged record): not checked
   for (int k = 1; k <= shard_count; ++k) {
     const std::string shard = std::to_string(k) + "/" + std::to_string(shard_count);
     if (!shards.count(shard)) summary.missing_shards.push_back(shard);

@@ -140,6 +140,10 @@ class ResultsDb {
   std::unique_ptr<sqlite::Database> db_;
 };
 
+// Merges check that shards "K/N" with N up to this are all present (far above any suite's
+// number of streams; a larger N is a damaged record and is not checked).
+inline constexpr int kMaxShardCount = 100000;
+
 struct MergeSummary {
   int runs = 0;
   int trials = 0;           // trials in the merged database
