@@ -243,20 +243,12 @@ class MergeCommand final : public Command {
     return cmd;
   }
   int Run() override {
-    const runner::MergeSummary s = runner::MergeResults(std::vector<fs::path>(inputs_.begin(), inputs_.end()), out_, force_);
-    std::vector<std::string> gaps;
-    if (!s.missing_shards.empty()) gaps.push_back("no input holds shard " + Join(s.missing_shards, ", "));
-    if (s.missing > 0) gaps.push_back(std::to_string(s.missing) + " trials of the merged streams are missing (" + Join(s.incomplete, "; ") + ")");
-    if (complete_ && !s.complete()) {
-      std::error_code ignored;
-      for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(out_ + suffix, ignored);
-      throw InputError("merge: the suite is not complete: " + Join(gaps, "; ") + " (a shard has not finished?); nothing written");
-    }
+    const runner::MergeSummary s = runner::MergeResults(std::vector<fs::path>(inputs_.begin(), inputs_.end()), out_, force_, complete_);
     std::cout << "merged " << inputs_.size() << " databases into " << out_ << ": " << s.runs << " runs, " << s.trials << " trials, "
               << s.duplicates << " duplicate trials dropped";
     if (s.differing) std::cout << " (" << s.differing << " of them differ from the kept record beyond timings)";
     std::cout << "\n";
-    if (!gaps.empty()) std::cout << "not complete: " << Join(gaps, "; ") << "\n";
+    if (!s.complete()) std::cout << "not complete: " << s.Gaps() << "\n";
     return kExitOk;
   }
 

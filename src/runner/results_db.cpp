@@ -463,7 +463,14 @@ json ComparableRecord(const harness::TrialResult& result) {
   return record;
 }
 
-MergeSummary MergeResults(const std::vector<fs::path>& inputs, const fs::path& out, bool force) {
+std::string MergeSummary::Gaps() const {
+  std::vector<std::string> gaps;
+  if (!missing_shards.empty()) gaps.push_back("no input holds shard " + Join(missing_shards, ", "));
+  if (missing > 0) gaps.push_back(std::to_string(missing) + " trials of the merged streams are missing (" + Join(incomplete, "; ") + ")");
+  return Join(gaps, "; ");
+}
+
+MergeSummary MergeResults(const std::vector<fs::path>& inputs, const fs::path& out, bool force, bool require_complete) {
   if (inputs.empty()) throw InputError("merge: no input databases");
   if (fs::exists(out)) throw InputError("merge: " + out.string() + " exists; the merged database must be a new file");
   std::vector<std::unique_ptr<ResultsDb>> sources;
@@ -535,6 +542,12 @@ MergeSummary MergeResults(const std::vector<fs::path>& inputs, const fs::path& o
       summary.missing += stream.trials - present;
       summary.incomplete.push_back(stream.key + ": " + std::to_string(present) + " of " + std::to_string(stream.trials) + " trials");
     }
+  }
+  if (require_complete && !summary.complete()) {
+    merged.reset();  // closed before its files go
+    std::error_code ignored;
+    for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(out.string() + suffix, ignored);
+    throw InputError("merge: the suite is not complete: " + summary.Gaps() + " (a shard has not finished?); nothing written");
   }
   return summary;
 }

@@ -430,6 +430,9 @@ TEST(MergeTest, ShardsCombineOnceEachAndOtherSuitesAreRefused) {
   ASSERT_EQ(short_of_one.incomplete.size(), 1u);
   EXPECT_EQ(short_of_one.incomplete[0], "|single_arm|kecra|m: 2 of 3 trials");
   EXPECT_FALSE(short_of_one.complete());
+  EXPECT_EQ(short_of_one.Gaps(), "1 trials of the merged streams are missing (|single_arm|kecra|m: 2 of 3 trials)");
+  EXPECT_THROW(MergeResults({a}, dir.path() / "refused.db", false, true), InputError);
+  EXPECT_FALSE(fs::exists(dir.path() / "refused.db"));
 }
 
 harness::Demonstration Demo(const std::string& category, const std::string& family) {

@@ -154,14 +154,19 @@ struct MergeSummary {
   std::vector<std::string> missing_shards;  // shards "K/N" of the inputs' runs that no input holds
   // Whether the merge holds the whole suite: every shard, every trial of its streams.
   bool complete() const { return missing == 0 && missing_shards.empty(); }
+  // What is missing, in words ("no input holds shard 2/3; 4 trials of the merged streams are
+  // missing (KEY: 2 of 6 trials)"); empty when complete.
+  std::string Gaps() const;
 };
 
 // Merges results databases (shards run anywhere) into a new database `out` (it must not exist):
 // every run, stream and trial, each (stream, trial index) once. Throws InputError, writing
 // nothing, for inputs of different suites or builds unless `force`, or for an `out` that exists.
 // The summary names the shards of N that no input holds and counts the trials the merged
-// streams lack (a shard that has not finished).
-MergeSummary MergeResults(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& out, bool force);
+// streams lack (a shard that has not finished); with `require_complete` such a merge is an
+// InputError saying what is missing, and `out` is removed.
+MergeSummary MergeResults(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& out, bool force,
+                          bool require_complete = false);
 
 // A trial record without what differs between identical runs (timings, LLM latencies, the
 // transport's attempts and faults, whether an answer came from the cache, the run it was written
