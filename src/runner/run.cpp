@@ -160,7 +160,7 @@ class Worker {
       WriteLine(result_fd_, json{{"type", "start"}, {"stream", stream.key}, {"trial_index", index}, {"label", request.spec.label},
                                  {"scenario", request.spec.scenario->name}, {"instruction", request.spec.instruction},
                                  {"variant", request.spec.variant}, {"layout_seed", request.spec.layout_seed},
-                                 {"model", bench_->chat().Describe()}}
+                                 {"model", bench_->chat().model_description()}}
                                 .dump());
       harness::CellOptions options = cell;
       if (demonstrations) {

@@ -210,7 +210,8 @@ std::vector<pid_t> Workers(pid_t pid) {
 
 TEST(RunnerCliTest, AWorkerThatDiesLeavesACrashRowAndTheSuiteGoesOn) {
   const fs::path db = Scratch() / "worker_killed.db";
-  const pid_t pid = StartRun(db, {"--jobs", "2"});
+  // With a cache, so that the crash row's model is seen to be named as the others' (without it).
+  const pid_t pid = StartRun(db, {"--jobs", "2", "--llm-cache", (Scratch() / "worker_killed.cache").string()});
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (std::chrono::steady_clock::now() < deadline && StoredTrials(db) == 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // into the worker's next trial
@@ -226,6 +227,7 @@ TEST(RunnerCliTest, AWorkerThatDiesLeavesACrashRowAndTheSuiteGoesOn) {
     ++crashes;
     EXPECT_NE(record.at("detail").get<std::string>().find("died of signal 9"), std::string::npos) << record.at("detail");
   }
+  for (const auto& [key, record] : rows) EXPECT_EQ(record.at("model"), rows.begin()->second.at("model")) << key;
   EXPECT_LE(crashes, 1);  // the trial in flight (none when it died between two trials)
   std::ifstream log(db.string() + ".log");
   const std::string output((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
