@@ -38,9 +38,10 @@ else()
   find_package(OpenGL REQUIRED COMPONENTS EGL)
 endif()
 
+# cpp-httplib: the server of `kecra serve` (and the tests' fake LLM servers).
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 if(KECRA_BUILD_TESTS)
   find_package(GTest REQUIRED)
-  pkg_check_modules(HTTPLIB IMPORTED_TARGET cpp-httplib)
 endif()
 if(KECRA_BUILD_BENCH)
   find_package(benchmark REQUIRED)

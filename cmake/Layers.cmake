@@ -21,7 +21,8 @@ set(KECRA_LAYER_operators "dialogue;graph;scenario;sim;vocab")
 set(KECRA_LAYER_harness "agent;memory;kg;operators;scenario;motion;llm;graph;planner;perception")
 set(KECRA_LAYER_runner "harness;memory;scenario;agent;llm;render;core")
 set(KECRA_LAYER_report "runner;harness;agent;vocab;motion;core")
-set(KECRA_LAYER_cli "report;runner;harness;agent;memory;kg;operators;planner;render;motion;scenario;perception;llm")
+set(KECRA_LAYER_server "harness;runner;agent;memory;graph;scenario;render;perception;dialogue;motion;sim;vocab;llm;core")
+set(KECRA_LAYER_cli "server;report;runner;harness;agent;memory;kg;operators;planner;render;motion;scenario;perception;llm")
 set(KECRA_AGENT_MUST_NOT_REACH "scenario;operators;harness;planner")
 
 # The kecra components `target` links directly (kecra_options excluded), without the prefix.
@@ -39,7 +40,7 @@ function(_kecra_direct_components target out)
 endfunction()
 
 function(kecra_check_layers)
-  foreach(component core vocab graph llm kg sim motion dialogue scenario render perception planner agent memory operators harness runner report cli)
+  foreach(component core vocab graph llm kg sim motion dialogue scenario render perception planner agent memory operators harness runner report server cli)
     if(NOT TARGET kecra_${component})
       continue()
     endif()

@@ -1,6 +1,6 @@
 # One static library per component; dependencies point one way:
 # see docs/architecture.md and cmake/Layers.cmake for the order.
-foreach(component core vocab graph sim motion dialogue scenario render perception llm kg agent memory operators planner harness runner report cli)
+foreach(component core vocab graph sim motion dialogue scenario render perception llm kg agent memory operators planner harness runner report server cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt AND NOT component IN_LIST KECRA_SKIP_COMPONENTS)
     add_subdirectory(${component})
   endif()

@@ -53,7 +53,7 @@ function(kecra_add_test name)
 endfunction()
 
 # Tests mirror the components under src/.
-foreach(component core vocab graph sim motion dialogue scenario render perception llm kg memory agent operators planner harness runner report cli)
+foreach(component core vocab graph sim motion dialogue scenario render perception llm kg memory agent operators planner harness runner report server cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt AND NOT component IN_LIST KECRA_SKIP_COMPONENTS)
     add_subdirectory(${component})
   endif()

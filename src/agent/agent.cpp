@@ -447,6 +447,8 @@ graph::RunOutcome KecraAgent::Rewind(std::int64_t checkpoint_id, const std::opti
   return Settle(runner_->ResumeFrom(checkpoint_id, &value));
 }
 
+graph::RunOutcome KecraAgent::Continue(const std::string& thread_id) { return Settle(runner_->Continue(thread_id)); }
+
 graph::RunOutcome KecraAgent::Settle(graph::RunOutcome outcome) {
   if (!parts_.memory || outcome.status == graph::RunStatus::kInterrupted) return outcome;
   try {
@@ -457,37 +459,54 @@ graph::RunOutcome KecraAgent::Settle(graph::RunOutcome outcome) {
   return outcome;
 }
 
-OperatorAnswer KecraAgent::Ask(const graph::RunOutcome& outcome, dialogue::Operator& op) {
-  const AgentState state = outcome.state.get<AgentState>();
-  const std::string where = outcome.interrupt.value("checkpoint", "");
-  const int round = where == kConfirmTasks ? state.task_round : state.pose_round;
-  const std::string label = where + "_" + std::to_string(round);
-  if (outcome.interrupt.contains("message")) op.Notify(outcome.interrupt["message"]);
+CheckpointReview ReviewAt(const std::string& thread_id, std::int64_t checkpoint_id, const json& state_json,
+                          const json& interrupt) {
+  const AgentState state = state_json.get<AgentState>();
+  const std::string where = interrupt.is_object() ? interrupt.value("checkpoint", "") : "";
+  if (where != kConfirmTasks && where != kConfirmPoses) {
+    throw InputError("checkpoint " + std::to_string(checkpoint_id) + " of thread '" + thread_id +
+                     "' does not wait at " + kConfirmTasks + " or " + kConfirmPoses + " (its interrupt is " +
+                     interrupt.dump() + ")");
+  }
+  CheckpointReview review;
+  if (interrupt.contains("message") && interrupt["message"].is_string()) review.message = interrupt["message"];
   if (where == kConfirmTasks) {
-    dialogue::TaskReview review;
-    review.instruction = state.instruction;
-    review.environment = state.environment;
-    review.tasks = state.tasks;
-    review.world = parts_.world;
-    review.image = nodes_->Snapshot(outcome.thread_id, label);
-    review.round = round;
-    review.thread_id = outcome.thread_id;
-    review.checkpoint_id = outcome.checkpoint_id;
-    return op.ReviewTasks(review);
+    dialogue::TaskReview& tasks = review.task_review;
+    tasks.instruction = state.instruction;
+    tasks.environment = state.environment;
+    tasks.tasks = state.tasks;
+    tasks.round = state.task_round;
+    tasks.thread_id = thread_id;
+    tasks.checkpoint_id = checkpoint_id;
+    return review;
   }
-  dialogue::PoseReview review;
-  review.instruction = state.instruction;
-  review.tasks = state.tasks;
+  review.kind = CheckpointReview::Kind::kPoses;
+  dialogue::PoseReview& poses = review.pose_review;
+  poses.instruction = state.instruction;
+  poses.tasks = state.tasks;
   if (!state.executions.empty()) {
-    review.poses = state.executions.back().poses;
-    review.execution = state.executions.back().report;
+    poses.poses = state.executions.back().poses;
+    poses.execution = state.executions.back().report;
   }
-  review.world = parts_.world;
-  review.image = nodes_->Snapshot(outcome.thread_id, label);
-  review.round = round;
-  review.thread_id = outcome.thread_id;
-  review.checkpoint_id = outcome.checkpoint_id;
-  return op.ReviewPoses(review);
+  poses.round = state.pose_round;
+  poses.thread_id = thread_id;
+  poses.checkpoint_id = checkpoint_id;
+  return review;
+}
+
+OperatorAnswer KecraAgent::Ask(const graph::RunOutcome& outcome, dialogue::Operator& op) {
+  CheckpointReview review = ReviewAt(outcome.thread_id, outcome.checkpoint_id, outcome.state, outcome.interrupt);
+  if (!review.message.empty()) op.Notify(review.message);
+  if (review.kind == CheckpointReview::Kind::kTasks) {
+    review.task_review.world = parts_.world;
+    review.task_review.image = nodes_->Snapshot(outcome.thread_id, std::string(kConfirmTasks) + "_" +
+                                                                       std::to_string(review.task_review.round));
+    return op.ReviewTasks(review.task_review);
+  }
+  review.pose_review.world = parts_.world;
+  review.pose_review.image = nodes_->Snapshot(outcome.thread_id, std::string(kConfirmPoses) + "_" +
+                                                                     std::to_string(review.pose_review.round));
+  return op.ReviewPoses(review.pose_review);
 }
 
 EpisodeResult KecraAgent::ResultOf(const graph::RunOutcome& outcome) const {
@@ -565,7 +584,7 @@ EpisodeResult KecraAgent::RewindTo(std::int64_t checkpoint_id, dialogue::Operato
 }
 
 EpisodeResult KecraAgent::ResumeThread(const std::string& thread_id, dialogue::Operator& op) {
-  return Drive(Settle(runner_->Continue(thread_id)), op);
+  return Drive(Continue(thread_id), op);
 }
 
 }  // namespace kecra::agent

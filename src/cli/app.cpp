@@ -36,7 +36,7 @@ int RunApp(int argc, char** argv) {
   std::vector<std::pair<std::unique_ptr<Command>, CLI::App*>> commands;
   for (auto make : {MakeRenderCommand, MakeExecCommand, MakeChatCommand, MakeTrialCommand, MakeLlmCommand, MakeKgCommand, MakePerceiveCommand,
                     MakeRunCommand, MakeShardsCommand, MakeMergeCommand, MakeTableCommand, MakeCompareCommand, MakeTrialsCommand, MakeDemosCommand,
-                    MakeReportCommand}) {
+                    MakeReportCommand, MakeServeCommand}) {
     std::unique_ptr<Command> command = make();
     CLI::App* node = command->Register(app);
     commands.emplace_back(std::move(command), node);

@@ -19,10 +19,11 @@ class ChatCommand final : public Command {
  public:
   CLI::App* Register(CLI::App& app) override {
     CLI::App* cmd = app.add_subcommand("chat", "Talk to the assistant at the terminal (you are the operator)");
-    AddSessionOptions(*cmd, options_);
     options_.images = "kecra_chat_images";
     options_.memory = "file";  // a person's sessions build one graph over time
     options_.kg_file = "kecra_kg.db";
+    // (set before the shared options are added, so that --help shows these defaults)
+    AddSessionOptions(*cmd, options_);
     cmd->add_option("--instruction", instruction_, "The instruction (default: asked at the prompt)");
     cmd->add_option("--thread", thread_, "Thread id in the checkpoint database (default: chat-<time>)");
     cmd->add_option("--resume", resume_, "Resume this thread from its last checkpoint instead of starting one")

@@ -32,6 +32,7 @@ std::unique_ptr<Command> MakeCompareCommand();
 std::unique_ptr<Command> MakeTrialsCommand();
 std::unique_ptr<Command> MakeDemosCommand();
 std::unique_ptr<Command> MakeReportCommand();
+std::unique_ptr<Command> MakeServeCommand();
 
 // The command line kecra was started with (its words joined by spaces), for records.
 const std::string& CommandLine();

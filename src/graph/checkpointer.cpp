@@ -28,6 +28,11 @@ const std::vector<sqlite::Migration> kMigrations = {
      "  step_count INTEGER NOT NULL,"
      "  created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ','now')));"
      "CREATE INDEX IF NOT EXISTS graph_checkpoints_thread ON graph_checkpoints(thread_id, checkpoint_id);"},
+    {2,
+     "CREATE TABLE IF NOT EXISTS graph_threads("
+     "  thread_id TEXT PRIMARY KEY,"
+     "  metadata TEXT NOT NULL,"
+     "  created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ','now')));"},
 };
 
 constexpr const char* kInfoColumns =
@@ -183,6 +188,36 @@ Checkpoint Checkpointer::GetLocked(std::int64_t checkpoint_id) {
                 checkpoint.info.thread_id + "' is corrupt: it is interrupted but has no interrupt payload");
   }
   return checkpoint;
+}
+
+void Checkpointer::SetThreadMetadata(const std::string& thread_id, const nlohmann::json& metadata) {
+  if (thread_id.empty()) throw InputError("thread metadata needs a thread id");
+  if (!metadata.is_object()) {
+    throw InputError("the metadata of thread '" + thread_id + "' must be a JSON object, not " + metadata.type_name());
+  }
+  const std::string text = metadata.dump();
+  std::lock_guard<std::mutex> lock(mutex_);
+  Transaction transaction(*db_);
+  Statement insert(*db_,
+                   "INSERT INTO graph_threads(thread_id, metadata) VALUES(?, ?)"
+                   " ON CONFLICT(thread_id) DO UPDATE SET metadata = excluded.metadata");
+  insert.Bind(1, thread_id).Bind(2, text);
+  insert.Step();
+  transaction.Commit();
+}
+
+std::optional<nlohmann::json> Checkpointer::ThreadMetadata(const std::string& thread_id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement select(*db_, "SELECT metadata FROM graph_threads WHERE thread_id = ?");
+  select.Bind(1, thread_id);
+  if (!select.Step()) return std::nullopt;
+  const std::string text = select.Text(0);
+  nlohmann::json metadata = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (!metadata.is_object()) {
+    throw Error(Where(path_) + ": the metadata of thread '" + thread_id + "' is corrupt (not a JSON object: '" +
+                text.substr(0, 60) + "')");
+  }
+  return metadata;
 }
 
 Checkpoint Checkpointer::Get(std::int64_t checkpoint_id) {

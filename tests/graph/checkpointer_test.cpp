@@ -148,11 +148,43 @@ TEST(Checkpointer, AFileOfANewerSchemaIsRefusedAndKeepsItsRows) {
     Checkpointer store(path);
     store.Append(Row("t1", std::nullopt, "plan", 0));
   }
-  RawSql(path, "UPDATE graph_meta SET value = '2' WHERE name = 'schema_version'");
+  RawSql(path, "UPDATE graph_meta SET value = '3' WHERE name = 'schema_version'");
   KECRA_EXPECT_THROW_WITH(Checkpointer{path}, StorageError, ("checkpoint store " + path.string()),
-                          "schema version 2", "newer");
-  RawSql(path, "UPDATE graph_meta SET value = '1' WHERE name = 'schema_version'");
+                          "schema version 3", "newer");
+  RawSql(path, "UPDATE graph_meta SET value = '2' WHERE name = 'schema_version'");
   EXPECT_EQ(Checkpointer(path).History("t1").size(), 1u);  // the refused open wrote nothing
+}
+
+TEST(Checkpointer, ThreadMetadataIsKeptReplacedAndCheckedAndVersion1FilesGainTheTable) {
+  const auto path = FreshTempDir() / "checkpoints.sqlite";
+  {
+    Checkpointer store(path);
+    store.Append(Row("t1", std::nullopt, "plan", 0));
+    EXPECT_FALSE(store.ThreadMetadata("t1").has_value());
+    store.SetThreadMetadata("t1", {{"scenario", "default"}, {"seed", 3}});
+    store.SetThreadMetadata("t2", {{"scenario", "handover"}});  // before its first checkpoint
+    store.SetThreadMetadata("t1", {{"scenario", "slip"}});      // replaced
+    KECRA_EXPECT_THROW_WITH(store.SetThreadMetadata("t1", nlohmann::json::array({1})), InputError, "'t1'", "array");
+    KECRA_EXPECT_THROW_WITH(store.SetThreadMetadata("", nlohmann::json::object()), InputError, "thread id");
+  }
+  Checkpointer reopened(path);
+  EXPECT_EQ(reopened.ThreadMetadata("t1")->dump(), R"({"scenario":"slip"})");
+  EXPECT_EQ(reopened.ThreadMetadata("t2")->at("scenario"), "handover");
+  RawSql(path, "UPDATE graph_threads SET metadata = '[1' WHERE thread_id = 't2'");
+  KECRA_EXPECT_THROW_WITH(reopened.ThreadMetadata("t2"), Error, "'t2'", "corrupt", "[1");
+
+  // A file of version 1 (no graph_threads) is migrated when opened and keeps its rows.
+  const auto old_path = FreshTempDir() / "old.sqlite";
+  {
+    Checkpointer store(old_path);
+    store.Append(Row("t1", std::nullopt, "plan", 0));
+  }
+  RawSql(old_path, "DROP TABLE graph_threads; UPDATE graph_meta SET value = '1' WHERE name = 'schema_version'");
+  Checkpointer migrated(old_path);
+  EXPECT_EQ(migrated.History("t1").size(), 1u);
+  EXPECT_FALSE(migrated.ThreadMetadata("t1").has_value());
+  migrated.SetThreadMetadata("t1", {{"mode", "kecra"}});
+  EXPECT_EQ(migrated.ThreadMetadata("t1")->at("mode"), "kecra");
 }
 
 TEST(Checkpointer, StatusNamesRoundTrip) {

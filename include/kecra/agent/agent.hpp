@@ -83,6 +83,22 @@ struct EpisodeResult {
   AgentState state;    // the whole record: visits, LLM calls, answers, executions, retrievals
 };
 
+// What a checkpoint that waits for the operator shows them, built from its stored state and
+// interrupt payload alone (the world and the image are the caller's to add).
+struct CheckpointReview {
+  enum class Kind { kTasks, kPoses };
+  Kind kind = Kind::kTasks;
+  dialogue::TaskReview task_review;  // kind kTasks: Confirm Tasks
+  dialogue::PoseReview pose_review;  // kind kPoses: Confirm Poses (the last execution's poses and report)
+  std::string message;               // a note for the operator (why an answer could not be used), may be empty
+};
+
+// The review at checkpoint `checkpoint_id` of `thread_id` from its `state` (AgentState JSON) and
+// `interrupt` payload. Throws InputError when the payload names no known checkpoint node and
+// kecra::Error for a state of another layout.
+CheckpointReview ReviewAt(const std::string& thread_id, std::int64_t checkpoint_id, const nlohmann::json& state,
+                          const nlohmann::json& interrupt);
+
 class KecraAgent {
  public:
   // Builds the graph for `config.mode`. Throws InputError for missing parts or bad prompts.
@@ -103,6 +119,9 @@ class KecraAgent {
   graph::RunOutcome Start(const std::string& thread_id, const std::string& instruction);
   graph::RunOutcome Answer(const std::string& thread_id, const dialogue::OperatorAnswer& answer);
   graph::RunOutcome Rewind(std::int64_t checkpoint_id, const std::optional<dialogue::OperatorAnswer>& answer);
+  // After the process died: runs on from the thread's latest checkpoint if it is pending, or
+  // returns it as it is (interrupted, ended).
+  graph::RunOutcome Continue(const std::string& thread_id);
   // Asks `op` about an interrupted outcome, with the review built from its checkpointed state.
   dialogue::OperatorAnswer Ask(const graph::RunOutcome& outcome, dialogue::Operator& op);
   // The episode's result as the outcome's state says.

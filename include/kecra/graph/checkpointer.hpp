@@ -16,8 +16,11 @@
 //     step_count     INTEGER NOT NULL,-- node executions on this branch since Start
 //     created_at     TEXT NOT NULL)   -- UTC, ISO 8601 with milliseconds
 //   index graph_checkpoints_thread(thread_id, checkpoint_id)
-//   graph_meta(name TEXT PRIMARY KEY, value TEXT)   -- "schema_version" = 1
-// The schema is applied through kecra::sqlite::Database::Migrate (version 1 is the layout above).
+//   graph_threads(thread_id TEXT PRIMARY KEY, metadata TEXT /*JSON object*/, created_at TEXT)
+//                                    -- since version 2: what a caller says about a thread
+//   graph_meta(name TEXT PRIMARY KEY, value TEXT)   -- "schema_version" = 2
+// The schema is applied through kecra::sqlite::Database::Migrate (version 1 is the checkpoints
+// table; version 2 adds graph_threads).
 #pragma once
 
 #include <cstdint>
@@ -110,6 +113,12 @@ class Checkpointer {
   std::vector<std::string> Threads();
   // The ids from the thread's first checkpoint down to `checkpoint_id` (the branch it is on).
   std::vector<std::int64_t> Lineage(std::int64_t checkpoint_id);
+  // Stores what the caller says about a thread (a JSON object: e.g. the scenario it runs in),
+  // replacing what was stored; the thread need not have checkpoints yet. Throws InputError for
+  // an empty id or a value that is not an object.
+  void SetThreadMetadata(const std::string& thread_id, const nlohmann::json& metadata);
+  // The thread's metadata, or nothing when none was stored.
+  std::optional<nlohmann::json> ThreadMetadata(const std::string& thread_id);
   // The file this store was opened on.
   const std::filesystem::path& path() const { return path_; }
 
