@@ -1,0 +1,7 @@
+# The results browser on the report tests' fixture database (tests/report: the report_fixture test makes it).
+kecra_add_test(results_browser_test SOURCES results_browser_test.cpp LIBS kecra_server kecra_runner kecra_core LABELS server
+               PROPERTIES FIXTURES_REQUIRED report_db)
+target_compile_definitions(results_browser_test PRIVATE KECRA_REPORT_FIXTURE="${PROJECT_BINARY_DIR}/report_fixture/fixture.db")
+add_dependencies(results_browser_test kecra_app)  # the fixture is made by the kecra binary
+
+# (console tests below)
