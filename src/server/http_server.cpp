@@ -325,7 +325,7 @@ struct HttpServer::Impl {
     }));
     for (const StaticFile& file : kStaticFiles) {
       http.Get(file.path, Guarded([file](const httplib::Request&, httplib::Response& res) {
-                 res.set_content(ReadWhole(DataDir() / "web" / file.file), file.type);
+                 res.set_content(ReadWhole(DataDir() / "assets" / "web" / file.file), file.type);
                  res.set_header("Cache-Control", "no-cache");
                  res.set_header("Content-Security-Policy",
                                 "default-src 'self'; img-src 'self' blob:; media-src 'self'; object-src 'none'; "

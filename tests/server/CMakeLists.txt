@@ -5,3 +5,7 @@ target_compile_definitions(results_browser_test PRIVATE KECRA_REPORT_FIXTURE="${
 add_dependencies(results_browser_test kecra_app)  # the fixture is made by the kecra binary
 
 # (console tests below)
+# The console's JSON API over real HTTP on a loopback port (in process), with the reference planner.
+kecra_add_test(console_api_test SOURCES console_api_test.cpp
+               LIBS kecra_server kecra_harness kecra_memory kecra_scenario kecra_core PkgConfig::HTTPLIB SQLite::SQLite3 LABELS server
+               PROPERTIES TIMEOUT 300)
