@@ -9,3 +9,8 @@ add_dependencies(results_browser_test kecra_app)  # the fixture is made by the k
 kecra_add_test(console_api_test SOURCES console_api_test.cpp
                LIBS kecra_server kecra_harness kecra_memory kecra_scenario kecra_core PkgConfig::HTTPLIB SQLite::SQLite3 LABELS server
                PROPERTIES TIMEOUT 300)
+# `kecra serve` killed mid-execution and started again on the same files.
+kecra_add_test(console_restart_test SOURCES console_restart_test.cpp LIBS PkgConfig::HTTPLIB nlohmann_json::nlohmann_json LABELS server
+               PROPERTIES TIMEOUT 300)
+target_compile_definitions(console_restart_test PRIVATE KECRA_BINARY="$<TARGET_FILE:kecra_app>")
+add_dependencies(console_restart_test kecra_app)
