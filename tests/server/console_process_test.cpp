@@ -1,6 +1,7 @@
-// `kecra serve` killed mid-execution (SIGKILL) and started again on the same files: the thread
-// reopens at its last checkpoint, runs on when asked to continue, and ends where an
-// uninterrupted thread does; SIGTERM stops the server cleanly.
+// `kecra serve` as a process. Killed mid-execution (SIGKILL) and started again on the same files:
+// the thread reopens at its last checkpoint, runs on when asked to continue, and ends where an
+// uninterrupted thread does; SIGTERM stops the server cleanly. With `--llm openai` against an
+// OpenAI-compatible server on loopback (the fault server without faults), a thread runs the same.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -13,6 +14,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <httplib.h>
 #include <nlohmann/json.hpp>
@@ -41,16 +43,19 @@ std::string ReadFile(const fs::path& path) {
 // A `kecra serve` process on a free port over the files in `dir`.
 class Server {
  public:
-  Server(const fs::path& dir, const std::string& log_name) : log_(dir / log_name) {
+  Server(const fs::path& dir, const std::string& log_name, std::vector<std::string> extra = {}) : log_(dir / log_name) {
+    std::vector<std::string> words = {KECRA_BINARY, "serve", "default", "--port", "0",
+                                      "--checkpoints", (dir / "cp.db").string(), "--kg", (dir / "kg.db").string(),
+                                      "--images", (dir / "images").string()};
+    words.insert(words.end(), extra.begin(), extra.end());
     pid_ = fork();
     if (pid_ == 0) {
-      const std::string out = log_.string();
-      freopen(out.c_str(), "w", stdout);
+      if (!freopen(log_.c_str(), "w", stdout)) _exit(126);
       dup2(fileno(stdout), STDERR_FILENO);
-      const std::string checkpoints = (dir / "cp.db").string(), kg = (dir / "kg.db").string(),
-                        images = (dir / "images").string();
-      execl(KECRA_BINARY, KECRA_BINARY, "serve", "default", "--port", "0", "--checkpoints", checkpoints.c_str(), "--kg",
-            kg.c_str(), "--images", images.c_str(), static_cast<char*>(nullptr));
+      std::vector<char*> argv;
+      for (std::string& word : words) argv.push_back(word.data());
+      argv.push_back(nullptr);
+      execv(KECRA_BINARY, argv.data());
       _exit(127);
     }
     const std::regex listening(R"(listening on http://127\.0\.0\.1:(\d+)/)");
@@ -125,7 +130,7 @@ const char* kInstruction = R"({"instruction": "put the red cube on top of the bl
 
 bool Idle(const json& view) { return !view.value("busy", true); }
 
-TEST(ConsoleRestartTest, KilledMidExecutionTheThreadReopensAtItsLastCheckpointAndContinues) {
+TEST(ConsoleProcessTest, KilledMidExecutionTheThreadReopensAtItsLastCheckpointAndContinues) {
   const fs::path dir = FreshTempDir();
   std::string id;
   json last_row;
@@ -174,6 +179,45 @@ TEST(ConsoleRestartTest, KilledMidExecutionTheThreadReopensAtItsLastCheckpointAn
   EXPECT_TRUE(ended["outcome"]["goal"]["holds"].get<bool>()) << ended["outcome"].dump();
   EXPECT_EQ(second.Stop(SIGTERM), 0) << second.Log();
   EXPECT_NE(second.Log().find("kecra serve: stopped"), std::string::npos) << second.Log();
+  fs::remove_all(dir);
+}
+
+TEST(ConsoleProcessTest, AThreadRunsWithAnOpenAiCompatibleServer) {
+  const fs::path dir = FreshTempDir();
+  const fs::path port_file = dir / "llm.port", requests = dir / "llm.jsonl";
+  const pid_t llm = fork();
+  if (llm == 0) {
+    execl(KECRA_FAULT_SERVER, KECRA_FAULT_SERVER, "--port", "0", "--port-file", port_file.c_str(), "--log",
+          requests.c_str(), "--fault-rate", "0", "--outage-rate", "0", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  for (int i = 0; i < 200 && !fs::exists(port_file); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  int llm_port = 0;
+  std::ifstream(port_file) >> llm_port;
+  ASSERT_GT(llm_port, 0);
+  {
+    Server server(dir, "serve.log", {"--llm", "openai", "--model", "local-model", "--base-url",
+                                     "http://127.0.0.1:" + std::to_string(llm_port) + "/v1"});
+    const json info = server.Get("/api/info");
+    EXPECT_NE(info.value("model", "").find("127.0.0.1:" + std::to_string(llm_port)), std::string::npos) << info.dump();
+    json started;
+    ASSERT_EQ(server.Post("/api/threads", kInstruction, &started), 201) << server.Log();
+    EXPECT_EQ(started["status"], "awaiting_tasks");
+    const std::string id = started["id"];
+    ASSERT_EQ(server.Post("/api/threads/" + id + "/answer", R"({"approve": true})"), 202);
+    const json executed = server.WaitFor(id, Idle);
+    EXPECT_EQ(executed["status"], "awaiting_poses") << executed.dump().substr(0, 1000);
+    EXPECT_EQ(executed["state"]["llm_calls"], 2);
+  }
+  // The two calls (plan tasks, generate poses) went to the server; embeddings for memory too.
+  std::istringstream lines(ReadFile(requests));
+  int chats = 0;
+  for (std::string line; std::getline(lines, line);) {
+    chats += json::parse(line).value("path", "").find("chat/completions") != std::string::npos ? 1 : 0;
+  }
+  EXPECT_EQ(chats, 2) << ReadFile(requests).substr(0, 1000);
+  kill(llm, SIGTERM);
+  waitpid(llm, nullptr, 0);
   fs::remove_all(dir);
 }
 
