@@ -206,6 +206,21 @@ void Checkpointer::SetThreadMetadata(const std::string& thread_id, const nlohman
   transaction.Commit();
 }
 
+void Checkpointer::ForgetThreadMetadata(const std::string& thread_id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Transaction transaction(*db_);
+  Statement count(*db_, "SELECT count(*) FROM graph_checkpoints WHERE thread_id = ?");
+  count.Bind(1, thread_id);
+  if (count.Step() && count.Int(0) > 0) {
+    throw InputError("the metadata of thread '" + thread_id + "' stays: the thread has " + std::to_string(count.Int(0)) +
+                     " checkpoints in " + path_.string());
+  }
+  Statement remove(*db_, "DELETE FROM graph_threads WHERE thread_id = ?");
+  remove.Bind(1, thread_id);
+  remove.Step();
+  transaction.Commit();
+}
+
 std::optional<nlohmann::json> Checkpointer::ThreadMetadata(const std::string& thread_id) {
   std::lock_guard<std::mutex> lock(mutex_);
   Statement select(*db_, "SELECT metadata FROM graph_threads WHERE thread_id = ?");

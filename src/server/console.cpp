@@ -96,7 +96,9 @@ std::int64_t CheckpointIdOf(const json& request) {
   return value.get<std::int64_t>();
 }
 
-json ReviewJson(const agent::CheckpointReview& review) {
+// The review as the page shows it; `state` is the checkpoint's (for the environment after an
+// execution, which a pose review does not carry).
+json ReviewJson(const agent::CheckpointReview& review, const json& state) {
   if (review.kind == agent::CheckpointReview::Kind::kTasks) {
     const dialogue::TaskReview& r = review.task_review;
     return {{"kind", "tasks"},       {"checkpoint_id", r.checkpoint_id}, {"round", r.round},
@@ -105,7 +107,7 @@ json ReviewJson(const agent::CheckpointReview& review) {
   }
   const dialogue::PoseReview& r = review.pose_review;
   return {{"kind", "poses"},        {"checkpoint_id", r.checkpoint_id}, {"round", r.round},
-          {"instruction", r.instruction}, {"environment", ""},               {"tasks", r.tasks},
+          {"instruction", r.instruction}, {"environment", state.value("environment", "")}, {"tasks", r.tasks},
           {"poses", r.poses},       {"execution", r.execution},          {"message", review.message}};
 }
 
@@ -344,7 +346,8 @@ json Console::Thread(const std::string& thread_id) {
   view["error"] = live.error;
   view["review"] = nullptr;
   if (!live.busy && latest.info.status == graph::CheckpointStatus::kInterrupted) {
-    view["review"] = ReviewJson(agent::ReviewAt(thread_id, latest.info.checkpoint_id, latest.state, latest.interrupt));
+    view["review"] =
+        ReviewJson(agent::ReviewAt(thread_id, latest.info.checkpoint_id, latest.state, latest.interrupt), latest.state);
   }
   json rows = json::array();
   for (const graph::CheckpointInfo& info : history) {
@@ -385,7 +388,8 @@ json Console::Checkpoint(const std::string& thread_id, std::int64_t checkpoint_i
   std::lock_guard<std::mutex> lock(mutex_);
   json view = HistoryRow(checkpoint.info, std::find(lineage.begin(), lineage.end(), checkpoint_id) != lineage.end());
   view["review"] = checkpoint.info.status == graph::CheckpointStatus::kInterrupted
-                       ? ReviewJson(agent::ReviewAt(thread_id, checkpoint_id, checkpoint.state, checkpoint.interrupt))
+                       ? ReviewJson(agent::ReviewAt(thread_id, checkpoint_id, checkpoint.state, checkpoint.interrupt),
+                                    checkpoint.state)
                        : json(nullptr);
   view["state"] = StateForPage(checkpoint.state);
   return view;
@@ -460,8 +464,9 @@ json Console::Start(const json& request) {
     live.busy = false;
     live.activity.clear();
     live.error = failure;
-    if (failure_status != 0 && !checkpoints_.HasThread(thread_id)) {
+    if (failure_status != 0 && !checkpoints_.HasThread(thread_id)) {  // it never started: nothing of it is kept
       live_.erase(thread_id);
+      checkpoints_.ForgetThreadMetadata(thread_id);
       throw ApiError(failure_status, failure);
     }
   }

@@ -168,6 +168,10 @@ TEST(Checkpointer, ThreadMetadataIsKeptReplacedAndCheckedAndVersion1FilesGainThe
     KECRA_EXPECT_THROW_WITH(store.SetThreadMetadata("", nlohmann::json::object()), InputError, "thread id");
   }
   Checkpointer reopened(path);
+  KECRA_EXPECT_THROW_WITH(reopened.ForgetThreadMetadata("t1"), InputError, "'t1'", "1 checkpoints");
+  reopened.SetThreadMetadata("t3", {{"scenario", "default"}});
+  reopened.ForgetThreadMetadata("t3");  // a thread that never started
+  EXPECT_FALSE(reopened.ThreadMetadata("t3").has_value());
   EXPECT_EQ(reopened.ThreadMetadata("t1")->dump(), R"({"scenario":"slip"})");
   EXPECT_EQ(reopened.ThreadMetadata("t2")->at("scenario"), "handover");
   RawSql(path, "UPDATE graph_threads SET metadata = '[1' WHERE thread_id = 't2'");

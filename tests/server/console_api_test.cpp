@@ -41,6 +41,7 @@ fs::path FreshTempDir() {
 struct DatabaseFacts {
   std::int64_t checkpoints = -1;
   std::int64_t threads = -1;
+  std::int64_t metadata = -1;  // rows of thread metadata
   std::string integrity;
 };
 
@@ -59,6 +60,7 @@ DatabaseFacts FactsOf(const fs::path& file) {
   };
   facts.checkpoints = std::stoll(scalar("SELECT count(*) FROM graph_checkpoints"));
   facts.threads = std::stoll(scalar("SELECT count(DISTINCT thread_id) FROM graph_checkpoints"));
+  facts.metadata = std::stoll(scalar("SELECT count(*) FROM graph_threads"));
   facts.integrity = scalar("PRAGMA integrity_check");
   sqlite3_close(db);
   return facts;
@@ -156,6 +158,7 @@ TEST_F(ConsoleApiTest, BadStartRequestsAreRefusedAndStoreNothing) {
   ExpectError(Post("/api/threads", R"({"instruction": "stack the teapot on the lamp"})"), 400, "teapot");
   EXPECT_EQ(Get("/api/threads").second["threads"].size(), 0u);
   EXPECT_EQ(FactsOf(dir_ / "cp.db").checkpoints, 0);
+  EXPECT_EQ(FactsOf(dir_ / "cp.db").metadata, 0);  // the refused start left nothing behind
 }
 
 TEST_F(ConsoleApiTest, UnknownThreadsAndCheckpointsAre404) {
@@ -194,6 +197,7 @@ TEST_F(ConsoleApiTest, AWholeThreadWithABusyRefusalAndRewinds) {
   ASSERT_EQ(executed["status"], "awaiting_poses") << executed.dump();
   EXPECT_EQ(executed["review"]["kind"], "poses");
   EXPECT_EQ(executed["review"]["execution"]["status"], "completed");
+  EXPECT_NE(executed["review"]["environment"].get<std::string>().find("red cube"), std::string::npos);  // re-perceived
   EXPECT_EQ(executed["steps"], 3);
   const DatabaseFacts before = FactsOf(dir_ / "cp.db");
 

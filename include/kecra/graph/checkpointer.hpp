@@ -117,6 +117,9 @@ class Checkpointer {
   // replacing what was stored; the thread need not have checkpoints yet. Throws InputError for
   // an empty id or a value that is not an object.
   void SetThreadMetadata(const std::string& thread_id, const nlohmann::json& metadata);
+  // Removes the metadata of a thread that has no checkpoints (one that never started); throws
+  // InputError for a thread with checkpoints, whose metadata stays with its history.
+  void ForgetThreadMetadata(const std::string& thread_id);
   // The thread's metadata, or nothing when none was stored.
   std::optional<nlohmann::json> ThreadMetadata(const std::string& thread_id);
   // The file this store was opened on.
