@@ -25,43 +25,7 @@
 
   // ---- helpers ---------------------------------------------------------------------------
 
-  // JSON from this server; a non-2xx answer throws an Error with the server's {"error"} text.
-  async function api(path, body) {
-    const init = { credentials: 'same-origin', headers: { Accept: 'application/json' } };
-    if (body !== undefined) {
-      init.method = 'POST';
-      init.headers['Content-Type'] = 'application/json';
-      init.body = JSON.stringify(body);
-    }
-    const response = await fetch(path, init);
-    const text = await response.text();
-    let data = null;
-    try { data = text ? JSON.parse(text) : null; } catch (e) { data = null; }
-    if (!response.ok) {
-      const why = data && typeof data.error === 'string' ? data.error : (text || response.statusText);
-      const error = new Error(`${response.status}: ${why}`);
-      error.status = response.status;
-      throw error;
-    }
-    return data;
-  }
-
-  // A DOM element: el('td', {class: 'n'}, 'text', otherNode). Strings become text nodes.
-  function el(tag, props, ...children) {
-    const node = document.createElement(tag);
-    for (const [key, value] of Object.entries(props || {})) {
-      if (value === undefined || value === null) continue;
-      if (key === 'class') node.className = value;
-      else if (key === 'dataset') Object.assign(node.dataset, value);
-      else if (key.startsWith('on')) node.addEventListener(key.slice(2), value);
-      else node.setAttribute(key, value);
-    }
-    for (const child of children) {
-      if (child === undefined || child === null || child === false) continue;
-      node.append(child instanceof Node ? child : String(child));
-    }
-    return node;
-  }
+  const { api, el } = window.kecra;  // common.js
 
   // A table: headers, then rows of cells (strings or nodes).
   function table(id, headers, rows, className) {

@@ -14,32 +14,7 @@
 
   const page = { offset: 0, total: 0, selected: null };
 
-  async function api(path) {
-    const response = await fetch(path, { credentials: 'same-origin', headers: { Accept: 'application/json' } });
-    const text = await response.text();
-    let data = null;
-    try { data = text ? JSON.parse(text) : null; } catch (e) { data = null; }
-    if (!response.ok) {
-      throw new Error(`${response.status}: ${data && typeof data.error === 'string' ? data.error : (text || response.statusText)}`);
-    }
-    return data;
-  }
-
-  // A DOM element; strings among the children become text nodes.
-  function el(tag, props, ...children) {
-    const node = document.createElement(tag);
-    for (const [key, value] of Object.entries(props || {})) {
-      if (value === undefined || value === null) continue;
-      if (key === 'class') node.className = value;
-      else if (key.startsWith('on')) node.addEventListener(key.slice(2), value);
-      else node.setAttribute(key, value);
-    }
-    for (const child of children) {
-      if (child === undefined || child === null || child === false) continue;
-      node.append(child instanceof Node ? child : String(child));
-    }
-    return node;
-  }
+  const { api, el } = window.kecra;  // common.js
 
   const row = (cells, props) => el('tr', props || {}, ...cells.map((c) => el('td', {}, c === null || c === undefined ? '' : c)));
 

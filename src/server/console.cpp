@@ -372,7 +372,7 @@ json Console::Thread(const std::string& thread_id) {
   return view;
 }
 
-json Console::Checkpoint(const std::string& thread_id, std::int64_t checkpoint_id) {
+graph::Checkpoint Console::CheckpointOfThread(const std::string& thread_id, std::int64_t checkpoint_id) {
   RequireThread(thread_id);
   graph::Checkpoint checkpoint;
   try {
@@ -384,6 +384,11 @@ json Console::Checkpoint(const std::string& thread_id, std::int64_t checkpoint_i
     throw ApiError(404, "checkpoint " + std::to_string(checkpoint_id) + " belongs to thread " +
                             Quoted(checkpoint.info.thread_id) + ", not to " + Quoted(thread_id));
   }
+  return checkpoint;
+}
+
+json Console::Checkpoint(const std::string& thread_id, std::int64_t checkpoint_id) {
+  const graph::Checkpoint checkpoint = CheckpointOfThread(thread_id, checkpoint_id);
   const std::vector<std::int64_t> lineage = checkpoints_.Lineage(checkpoints_.History(thread_id).back().checkpoint_id);
   std::lock_guard<std::mutex> lock(mutex_);
   json view = HistoryRow(checkpoint.info, std::find(lineage.begin(), lineage.end(), checkpoint_id) != lineage.end());
@@ -586,17 +591,7 @@ json Console::Rewind(const std::string& thread_id, const json& request) {
   CheckFields(request, {"checkpoint_id", "approve", "correction"});
   const std::int64_t checkpoint_id = CheckpointIdOf(request);
   const std::optional<dialogue::OperatorAnswer> answer = AnswerOf(request, false);
-  RequireThread(thread_id);
-  graph::CheckpointInfo target;
-  try {
-    target = checkpoints_.Get(checkpoint_id).info;
-  } catch (const InputError& e) {
-    throw ApiError(404, e.what());
-  }
-  if (target.thread_id != thread_id) {
-    throw ApiError(404, "checkpoint " + std::to_string(checkpoint_id) + " belongs to thread " + Quoted(target.thread_id) +
-                            ", not to " + Quoted(thread_id));
-  }
+  const graph::CheckpointInfo target = CheckpointOfThread(thread_id, checkpoint_id).info;
   const std::string where = "checkpoint " + std::to_string(checkpoint_id);
   if (target.status == graph::CheckpointStatus::kEnded || target.status == graph::CheckpointStatus::kStepCap) {
     throw ApiError(409, where + " ended its branch (" + graph::CheckpointStatusName(target.status) +
@@ -626,17 +621,7 @@ json Console::Continue(const std::string& thread_id) {
 }
 
 fs::path Console::Image(const std::string& thread_id, std::int64_t checkpoint_id, bool detections) {
-  RequireThread(thread_id);
-  graph::Checkpoint checkpoint;
-  try {
-    checkpoint = checkpoints_.Get(checkpoint_id);
-  } catch (const InputError& e) {
-    throw ApiError(404, e.what());
-  }
-  if (checkpoint.info.thread_id != thread_id) {
-    throw ApiError(404, "checkpoint " + std::to_string(checkpoint_id) + " belongs to thread " +
-                            Quoted(checkpoint.info.thread_id) + ", not to " + Quoted(thread_id));
-  }
+  const graph::Checkpoint checkpoint = CheckpointOfThread(thread_id, checkpoint_id);
   if (!checkpoint.world_snapshot) throw ApiError(404, "checkpoint " + std::to_string(checkpoint_id) + " has no world snapshot");
   // Named by the checkpoint alone (never by the request): id, and a hash of what makes it unique
   // across checkpoint files.
@@ -654,6 +639,8 @@ fs::path Console::Image(const std::string& thread_id, std::int64_t checkpoint_id
   }
   const scenario::Scenario& setting = ScenarioNamed(scenario);
   viewer_worker_->Run([&] {
+    std::error_code missing;
+    if (fs::is_regular_file(file, missing)) return;  // rendered by a request queued before this one
     Viewer& viewer = *viewer_;
     viewer.world.RestoreSnapshot(*checkpoint.world_snapshot);
     auto& renderer = viewer.renderers[{setting.width, setting.height}];

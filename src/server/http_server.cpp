@@ -39,6 +39,7 @@ struct StaticFile {
 constexpr StaticFile kStaticFiles[] = {
     {"/", "index.html", "text/html; charset=utf-8"},
     {"/results", "results.html", "text/html; charset=utf-8"},
+    {"/assets/common.js", "common.js", "text/javascript; charset=utf-8"},
     {"/assets/console.js", "console.js", "text/javascript; charset=utf-8"},
     {"/assets/console.css", "console.css", "text/css; charset=utf-8"},
     {"/assets/results.js", "results.js", "text/javascript; charset=utf-8"},

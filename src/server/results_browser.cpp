@@ -214,36 +214,20 @@ json ResultsBrowser::Trials(const TrialQuery& query) {
 }
 
 json ResultsBrowser::Trial(const std::string& stream, int index) {
-  runner::StoredTrial stored = FindTrial(*db_, mutex_, stream, index);
-  stored.result.episode.reset();  // not shown, and the bulk of a record
-  const harness::TrialResult& r = stored.result;
-  const json record = r;  // the harness's codec: its names for the timings and the dialogue
+  const runner::StoredTrial stored = FindTrial(*db_, mutex_, stream, index);
+  json trial = stored.result;  // the harness's codec, whole but for the episode (not shown, and the bulk of a record)
+  trial.erase("episode");
   json images = json::array();
   for (const fs::path& image : CheckpointImages(folder_, stored.video)) images.push_back(image.filename().string());
-  return {{"stream", stored.stream_key},
-          {"index", r.trial_index},
-          {"set", stored.suite_variant},
-          {"run_id", stored.run_id},
-          {"label", r.label},
-          {"family", r.scenario},
-          {"category", r.category},
-          {"mode", r.mode},
-          {"model", r.model},
-          {"instruction", r.instruction},
-          {"operator", r.operator_description},
-          {"status", harness::TrialStatusName(r.status)},
-          {"detail", r.detail},
-          {"episode_status", r.episode_status},
-          {"steps", r.steps},
-          {"fixes", r.fixes},
-          {"llm_calls", r.llm_calls},
-          {"prompt_tokens", r.prompt_tokens},
-          {"completion_tokens", r.completion_tokens},
-          {"timings", record.at("timings")},
-          {"dialogue", record.at("dialogue")},
-          {"goal", GoalJson(r.verdicts)},
-          {"images", images},
-          {"video", !VideoFile(folder_, stored.video).empty()}};
+  trial["stream"] = stored.stream_key;
+  trial["index"] = stored.result.trial_index;
+  trial["family"] = stored.result.scenario;
+  trial["set"] = stored.suite_variant;
+  trial["run_id"] = stored.run_id;
+  trial["goal"] = GoalJson(stored.result.verdicts);
+  trial["images"] = images;
+  trial["video"] = !VideoFile(folder_, stored.video).empty();
+  return trial;
 }
 
 fs::path ResultsBrowser::TrialImage(const std::string& stream, int index, int n) {

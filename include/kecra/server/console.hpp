@@ -92,6 +92,8 @@ class Console {
   Live& LiveLocked(const std::string& thread_id);
   // Throws ApiError 404 unless the store has the thread.
   void RequireThread(const std::string& thread_id);
+  // The checkpoint, which must be the thread's (ApiError 404 otherwise).
+  graph::Checkpoint CheckpointOfThread(const std::string& thread_id, std::int64_t checkpoint_id);
   // Marks the thread busy (409 if it is, or whatever `check`, run under the lock, throws) and
   // queues `step` on the agent worker with the thread's cell. Returns {"accepted": true,
   // "thread": SUMMARY}.
