@@ -118,6 +118,7 @@ class Server {
     return -1;
   }
   std::string Log() const { return ReadFile(log_); }
+  int port() const { return port_; }
 
  private:
   fs::path log_;
@@ -179,6 +180,41 @@ TEST(ConsoleProcessTest, KilledMidExecutionTheThreadReopensAtItsLastCheckpointAn
   EXPECT_TRUE(ended["outcome"]["goal"]["holds"].get<bool>()) << ended["outcome"].dump();
   EXPECT_EQ(second.Stop(SIGTERM), 0) << second.Log();
   EXPECT_NE(second.Log().find("kecra serve: stopped"), std::string::npos) << second.Log();
+  fs::remove_all(dir);
+}
+
+// `kecra serve ARGUMENTS` run to its end (it must refuse, not serve: exit 124 after 60 s if it
+// serves): exit status and output.
+std::pair<int, std::string> ServeOnce(const std::string& arguments) {
+  const std::string command = "timeout 60 " + std::string(KECRA_BINARY) + " serve " + arguments + " 2>&1 </dev/null";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  char buffer[4096];
+  for (std::size_t n; pipe && (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) output.append(buffer, n);
+  const int raw = pipe ? pclose(pipe) : -1;
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, output};
+}
+
+TEST(ConsoleProcessTest, BadOptionsAreExitStatus2WithTheReason) {
+  const fs::path dir = FreshTempDir();
+  const std::string files = " --checkpoints " + (dir / "cp.db").string() + " --kg " + (dir / "kg.db").string();
+  const auto expect_refused = [](const std::pair<int, std::string>& run, const std::string& part) {
+    EXPECT_EQ(run.first, 2) << run.second;
+    EXPECT_NE(run.second.find(part), std::string::npos) << "'" << part << "' not in: " << run.second;
+  };
+  expect_refused(ServeOnce("--port 70000" + files), "--port 70000 is outside 0-65535");
+  expect_refused(ServeOnce("no_such_scenario --port 0" + files), "no_such_scenario");
+  expect_refused(ServeOnce("--port 0 --results " + (dir / "missing.db").string() + files), "missing.db");
+  expect_refused(ServeOnce("--port 0 --bind 203.0.113.9" + files), "203.0.113.9");  // not this machine's
+  {
+    Server running(dir, "running.log");  // holds a port: a second server must not share it
+    ASSERT_GT(running.port(), 0);
+    const std::string port = std::to_string(running.port());
+    expect_refused(ServeOnce("--port " + port + " --checkpoints " + (dir / "other.db").string() + " --kg " +
+                             (dir / "kg2.db").string()),
+                   "cannot listen on 127.0.0.1:" + port);
+  }
+  EXPECT_FALSE(fs::exists(dir / "missing.db"));  // a results database is only read
   fs::remove_all(dir);
 }
 
