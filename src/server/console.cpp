@@ -139,7 +139,6 @@ std::string NewThreadId(graph::Checkpointer& checkpoints) {
 // The console's record of one thread, beside what the checkpoint store holds.
 struct Console::Live {
   std::string scenario;       // its scenario's name (the default for threads the console did not start)
-  bool console_made = false;  // started by the console (metadata): its goal is judged when it ends
   agent::AgentMode mode = agent::AgentMode::kKecra;
   std::uint64_t seed = 0;
   std::unique_ptr<harness::Cell> cell;  // on the agent worker only; null until needed
@@ -237,7 +236,6 @@ Console::Live& Console::LiveLocked(const std::string& thread_id) {
   live->seed = options_.layout_seed;
   const std::optional<json> metadata = checkpoints_.ThreadMetadata(thread_id);
   if (metadata && metadata->value("made_by", "") == kMetadataTag) {
-    live->console_made = true;
     live->scenario = metadata->value("scenario", default_scenario_);
     live->seed = metadata->value("seed", options_.layout_seed);
     live->mode = agent::ParseAgentMode(metadata->value("mode", "kecra"));
@@ -436,19 +434,19 @@ json Console::Start(const json& request) {
     thread_id = NewThreadId(checkpoints_);
     auto live = std::make_unique<Live>();
     live->scenario = scenario;
-    live->console_made = true;
     live->mode = mode;
     live->seed = seed;
     live->busy = true;
     live->activity = "perceiving the scene and planning sub-tasks";
     live_[thread_id] = std::move(live);
+    // Written before the first step, so that a server killed during it still knows the thread;
+    // under the lock, so that a start at the same moment sees the id taken.
+    checkpoints_.SetThreadMetadata(thread_id, {{"made_by", kMetadataTag},
+                                               {"scenario", scenario},
+                                               {"mode", agent::AgentModeName(mode)},
+                                               {"seed", seed},
+                                               {"instruction", instruction}});
   }
-  // Written first, so that a server killed during the first step still knows the thread.
-  checkpoints_.SetThreadMetadata(thread_id, {{"made_by", kMetadataTag},
-                                             {"scenario", scenario},
-                                             {"mode", agent::AgentModeName(mode)},
-                                             {"seed", seed},
-                                             {"instruction", instruction}});
   int failure_status = 0;
   std::string failure;
   try {
