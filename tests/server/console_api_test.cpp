@@ -161,6 +161,25 @@ TEST_F(ConsoleApiTest, BadStartRequestsAreRefusedAndStoreNothing) {
   EXPECT_EQ(FactsOf(dir_ / "cp.db").metadata, 0);  // the refused start left nothing behind
 }
 
+TEST_F(ConsoleApiTest, StartsAtTheSameMomentGetThreadsOfTheirOwn) {
+  std::pair<int, json> first, second;
+  std::thread other([&] {
+    httplib::Client client("127.0.0.1", http_->port());
+    client.set_read_timeout(60, 0);
+    const auto res = client.Post("/api/threads", R"({"instruction": "put the green cube on top of the purple cube"})",
+                                 "application/json");
+    if (res) second = {res->status, json::parse(res->body, nullptr, false)};
+  });
+  first = Post("/api/threads", R"({"instruction": "put the red cube on top of the blue cube"})");
+  other.join();
+  ASSERT_EQ(first.first, 201) << first.second.dump();
+  ASSERT_EQ(second.first, 201) << second.second.dump();
+  EXPECT_NE(first.second["id"], second.second["id"]);
+  EXPECT_NE(first.second["instruction"], second.second["instruction"]);
+  EXPECT_EQ(Get("/api/threads").second["threads"].size(), 2u);
+  EXPECT_EQ(FactsOf(dir_ / "cp.db").metadata, 2);
+}
+
 TEST_F(ConsoleApiTest, UnknownThreadsAndCheckpointsAre404) {
   ExpectError(Get("/api/threads/no-such-thread"), 404, "thread 'no-such-thread' does not exist");
   ExpectError(Post("/api/threads/no-such-thread/answer", R"({"approve": true})"), 404, "'no-such-thread'");
