@@ -477,18 +477,7 @@ std::vector<fs::path> CheckpointImages(const fs::path& video) {
   for (const auto& entry : fs::directory_iterator(folder, error)) {
     if (entry.path().extension() == ".png") images.push_back(entry.path());
   }
-  const auto key = [](const fs::path& p) {
-    const std::string name = p.stem().string();
-    const bool poses = name.find("confirm_poses_") != std::string::npos;
-    const std::size_t underscore = name.rfind('_');
-    int round = 0;
-    try {
-      round = std::stoi(name.substr(underscore + 1));
-    } catch (const std::exception&) {
-    }
-    return std::make_tuple(poses, round, name);
-  };
-  std::sort(images.begin(), images.end(), [&](const fs::path& a, const fs::path& b) { return key(a) < key(b); });
+  runner::SortCheckpointImages(images);
   return images;
 }
 

@@ -10,6 +10,7 @@
 #include <ctime>
 #include <map>
 #include <set>
+#include <tuple>
 #include <opencv2/core/version.hpp>
 
 #include "kecra/core/build_info.hpp"
@@ -107,6 +108,20 @@ RunRecord RunFromRow(sqlite::Statement& row) {
 }
 
 }  // namespace
+
+void SortCheckpointImages(std::vector<std::filesystem::path>& images) {
+  const auto taken = [](const std::filesystem::path& image) {
+    const std::string name = image.stem().string();
+    const bool poses = name.find("confirm_poses_") != std::string::npos;
+    int round = 0;
+    try {
+      round = std::stoi(name.substr(name.rfind('_') + 1));
+    } catch (const std::exception&) {  // not a round number: the name alone orders it
+    }
+    return std::make_tuple(poses, round, name);
+  };
+  std::sort(images.begin(), images.end(), [&](const auto& a, const auto& b) { return taken(a) < taken(b); });
+}
 
 std::string UtcNow() {
   const std::time_t now = std::time(nullptr);

@@ -1,7 +1,6 @@
 #include "kecra/server/results_browser.hpp"
 
 #include <algorithm>
-#include <tuple>
 #include <vector>
 
 #include "kecra/core/error.hpp"
@@ -75,17 +74,7 @@ std::vector<fs::path> CheckpointImages(const fs::path& folder, const std::string
     fs::path image = ServableFile(folder, entry->path(), ".png");  // each file resolved again: a link may lead out
     if (!image.empty()) images.push_back(std::move(image));
   }
-  const auto checkpoint_order = [](const fs::path& image) {
-    const std::string name = image.stem().string();
-    const bool poses = name.find("confirm_poses_") != std::string::npos;
-    int round = 0;
-    try {
-      round = std::stoi(name.substr(name.rfind('_') + 1));
-    } catch (const std::exception&) {
-    }
-    return std::make_tuple(poses, round, name);
-  };
-  std::sort(images.begin(), images.end(), [&](const fs::path& a, const fs::path& b) { return checkpoint_order(a) < checkpoint_order(b); });
+  runner::SortCheckpointImages(images);
   return images;
 }
 

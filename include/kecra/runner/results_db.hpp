@@ -176,4 +176,9 @@ nlohmann::json ComparableRecord(const harness::TrialResult& result);
 // The current UTC time as "2026-12-17T04:05:06Z".
 std::string UtcNow();
 
+// Sorts a trial's checkpoint images (the PNGs in the folder named like its video without .mp4,
+// named by the agent THREAD_NODE_ROUND.png) in the order they were taken: the task reviews by
+// round, then the pose reviews by round.
+void SortCheckpointImages(std::vector<std::filesystem::path>& images);
+
 }  // namespace kecra::runner
