@@ -11,28 +11,10 @@ import subprocess
 import sys
 import time
 
-try:
-    from selenium import webdriver
-    from selenium.webdriver.chrome.options import Options
-    from selenium.webdriver.chrome.service import Service
-except ImportError:
-    print("report_browser_test: python3-selenium is not installed (scripts/setup.sh installs it)")
-    sys.exit(1)
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from browser_support import headless_chrome, missing, wait_for  # noqa: E402
 
-CHROMEDRIVER = "/usr/bin/chromedriver"
 HAVE_CURRENT_DATA = 2  # HTMLMediaElement.readyState: a frame can be shown
-
-
-def wait_for(driver, script, timeout_s, *args):
-    """Runs `script` until it returns a truthy value or `timeout_s` passes; returns the last value."""
-    deadline = time.monotonic() + timeout_s
-    value = None
-    while time.monotonic() < deadline:
-        value = driver.execute_script(script, *args)
-        if value:
-            return value
-        time.sleep(0.1)
-    return value
 
 
 def main():
@@ -51,15 +33,11 @@ def main():
         print("kecra report failed (%d): %s%s" % (made.returncode, made.stdout, made.stderr))
         return 1
     print(made.stdout.strip())
-    if not os.path.exists(CHROMEDRIVER):
-        print("report_browser_test: %s is missing (scripts/setup.sh installs chromium-driver)" % CHROMEDRIVER)
+    if missing("report_browser_test"):
+        print(missing("report_browser_test"))
         return 1
 
-    options = Options()
-    for argument in ("--headless=new", "--no-sandbox", "--disable-gpu", "--window-size=1280,1600",
-                     "--autoplay-policy=no-user-gesture-required"):
-        options.add_argument(argument)
-    driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
+    driver = headless_chrome("--autoplay-policy=no-user-gesture-required")
     failures = []
 
     def check(condition, message):

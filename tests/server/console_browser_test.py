@@ -26,18 +26,16 @@ import time
 import urllib.error
 import urllib.request
 
-try:
-    from selenium import webdriver
-    from selenium.webdriver.chrome.options import Options
-    from selenium.webdriver.chrome.service import Service
-    from selenium.common.exceptions import StaleElementReferenceException
-    from selenium.webdriver.common.by import By
-    from selenium.webdriver.support.ui import Select
-except ImportError:
-    print("console_browser_test: python3-selenium is not installed (scripts/setup.sh installs it)")
-    sys.exit(1)
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from browser_support import headless_chrome, missing, wait_for  # noqa: E402
 
-CHROMEDRIVER = "/usr/bin/chromedriver"
+if missing("console_browser_test"):
+    print(missing("console_browser_test"))
+    sys.exit(1)
+from selenium.common.exceptions import StaleElementReferenceException  # noqa: E402
+from selenium.webdriver.common.by import By  # noqa: E402
+from selenium.webdriver.support.ui import Select  # noqa: E402
+
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 INSTRUCTION = "put the red cube on top of the blue cube"
 # The scenario asks for the right arm only; the reference planner reads this as an arm request
@@ -67,18 +65,6 @@ return [cp, img.getAttribute('src'), img.naturalWidth, img.naturalHeight, h];
 
 class Fatal(Exception):
     """A check the rest of the test depends on failed."""
-
-
-def wait_for(driver, script, timeout_s, *args):
-    """Runs `script` until it returns a truthy value or `timeout_s` passes; returns the last value."""
-    deadline = time.monotonic() + timeout_s
-    value = None
-    while time.monotonic() < deadline:
-        value = driver.execute_script(script, *args)
-        if value:
-            return value
-        time.sleep(0.1)
-    return value
 
 
 def click(driver, by, value, attempts=5):
@@ -145,9 +131,6 @@ def main():
     stale = os.path.join(args.artifacts, "failure.png")
     if os.path.exists(stale):
         os.remove(stale)
-    if not os.path.exists(CHROMEDRIVER):
-        print("console_browser_test: %s is missing (scripts/setup.sh installs chromium-driver)" % CHROMEDRIVER)
-        return 1
     os.environ.setdefault("KECRA_DATA_DIR", REPO)
     work = tempfile.mkdtemp(prefix="kecra_console_test_")
     # A token: the page must work with the cookie that opening /?token=T sets.
@@ -179,11 +162,7 @@ def main():
     try:
         origin = start_server("server.log")
 
-        options = Options()
-        for argument in ("--headless=new", "--no-sandbox", "--disable-gpu", "--window-size=1280,1600"):
-            options.add_argument(argument)
-        options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-        driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
+        driver = headless_chrome(browser_log=True)
         stage = Stages(driver, args.artifacts)
 
         check(http_status(origin + "/api/info") == 401, "api/info without the token did not answer 401")
