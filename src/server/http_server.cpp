@@ -31,7 +31,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// The only files served: request path → file under assets/web/ and its type.
+// The only files served: request path (a pattern that matches itself alone) → file under
+// assets/web/ and its type.
 struct StaticFile {
   const char* path;
   const char* file;
@@ -40,10 +41,10 @@ struct StaticFile {
 constexpr StaticFile kStaticFiles[] = {
     {"/", "index.html", "text/html; charset=utf-8"},
     {"/results", "results.html", "text/html; charset=utf-8"},
-    {"/assets/common.js", "common.js", "text/javascript; charset=utf-8"},
-    {"/assets/console.js", "console.js", "text/javascript; charset=utf-8"},
-    {"/assets/console.css", "console.css", "text/css; charset=utf-8"},
-    {"/assets/results.js", "results.js", "text/javascript; charset=utf-8"},
+    {R"(/assets/common\.js)", "common.js", "text/javascript; charset=utf-8"},
+    {R"(/assets/console\.js)", "console.js", "text/javascript; charset=utf-8"},
+    {R"(/assets/console\.css)", "console.css", "text/css; charset=utf-8"},
+    {R"(/assets/results\.js)", "results.js", "text/javascript; charset=utf-8"},
 };
 
 constexpr auto kEventPoll = std::chrono::milliseconds(200);

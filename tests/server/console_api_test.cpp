@@ -292,7 +292,7 @@ TEST_F(ConsoleApiTest, NoPathReachesTheFileSystem) {
   const std::string id = StartThread();
   for (const std::string& path : std::vector<std::string>{"/assets/../../../../etc/passwd", "/assets/%2e%2e/%2e%2e/CMakeLists.txt", "/../CMakeLists.txt",
         "/assets/console.js/../../../CMakeLists.txt", "/assets/..%2f..%2fCMakeLists.txt", "/assets/index.html",
-        "/web/index.html", "/api/threads/" + id + "/image/..%2f..%2fcp.db", "/etc/passwd"}) {
+        "/web/index.html", "/api/threads/" + id + "/image/..%2f..%2fcp.db", "/etc/passwd", "/assets/consoleXjs"}) {
     const auto res = client_->Get(path.c_str());
     ASSERT_TRUE(res) << path;
     EXPECT_EQ(res->status, 404) << path << ": " << res->body.substr(0, 200);
