@@ -47,10 +47,9 @@ std::string NodeActivity(const std::string& node) {
 // The request body's fields must be among `allowed`; throws ApiError 400 naming the first other.
 void CheckFields(const json& request, const std::vector<std::string>& allowed) {
   if (!request.is_object()) throw ApiError(400, std::string("the request body must be a JSON object, not ") + request.type_name());
-  for (const auto& [key, value] : request.items()) {
-    (void)value;
-    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-      throw ApiError(400, "unknown field " + Quoted(key) + "; expected " + Join(allowed, ", "));
+  for (const auto& field : request.items()) {
+    if (std::find(allowed.begin(), allowed.end(), field.key()) == allowed.end()) {
+      throw ApiError(400, "unknown field " + Quoted(field.key()) + "; expected " + Join(allowed, ", "));
     }
   }
 }

@@ -105,6 +105,12 @@ std::int64_t NumberIn(const std::string& text, const char* what) {
   return std::stoll(text);
 }
 
+// A count or index from a request (offset, limit, trial, image), capped at 2^30: beyond that it
+// names nothing, and the readers refuse or find nothing.
+int SmallNumberIn(const std::string& text, const char* what) {
+  return static_cast<int>(std::min<std::int64_t>(NumberIn(text, what), std::int64_t{1} << 30));
+}
+
 // `path` without `suffix` when it ends with it.
 bool StripSuffix(std::string& path, const std::string& suffix) {
   if (path.size() <= suffix.size() || path.compare(path.size() - suffix.size(), suffix.size(), suffix) != 0) return false;
@@ -375,8 +381,8 @@ struct HttpServer::Impl {
                query.status = req.get_param_value("status");
                query.category = req.get_param_value("category");
                query.mode = req.get_param_value("mode");
-               if (req.has_param("offset")) query.offset = static_cast<int>(std::min<std::int64_t>(NumberIn(req.get_param_value("offset"), "offset"), 1 << 30));
-               if (req.has_param("limit")) query.limit = static_cast<int>(std::min<std::int64_t>(NumberIn(req.get_param_value("limit"), "limit"), 1 << 30));
+               if (req.has_param("offset")) query.offset = SmallNumberIn(req.get_param_value("offset"), "offset");
+               if (req.has_param("limit")) query.limit = SmallNumberIn(req.get_param_value("limit"), "limit");
                SendJson(res, 200, Results().Trials(query));
              }));
     // /api/results/trials/STREAM/INDEX[/images/N|/video]; a stream key may hold '/', so the
@@ -388,10 +394,10 @@ struct HttpServer::Impl {
                const std::size_t slash = rest.rfind('/');
                if (slash == std::string::npos || slash == 0) throw ApiError(404, "no trial at " + req.path + " (expected /api/results/trials/STREAM/INDEX)");
                const std::string stream = rest.substr(1, slash - 1);
-               const int index = static_cast<int>(std::min<std::int64_t>(NumberIn(rest.substr(slash + 1), "the trial index"), 1 << 30));
+               const int index = SmallNumberIn(rest.substr(slash + 1), "the trial index");
                if (video) return SendFile(res, Results().TrialVideo(stream, index), "video/mp4", false);
                if (image) {
-                 const int n = static_cast<int>(std::min<std::int64_t>(NumberIn(*image, "the image number"), 1 << 30));
+                 const int n = SmallNumberIn(*image, "the image number");
                  return SendFile(res, Results().TrialImage(stream, index, n), "image/png", false);
                }
                SendJson(res, 200, Results().Trial(stream, index));
